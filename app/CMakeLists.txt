@@ -1,0 +1,15 @@
+# app: the command line. tiltwing_app holds everything but main() so tests and fuzzers can link it.
+add_library(tiltwing_app
+  cli.cpp
+  commands.cpp
+  cmd_plan.cpp
+  scenario.cpp
+  summary.cpp
+  yaml_reader.cpp
+)
+target_include_directories(tiltwing_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tiltwing_app PUBLIC tiltwing_planner tiltwing_sim tiltwing_render yaml-cpp
+  nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(tiltwing main.cpp)
+target_link_libraries(tiltwing PRIVATE tiltwing_app)

@@ -1,0 +1,39 @@
+// Minimal strict command-line parsing: positional arguments and declared --options.
+#pragma once
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tiltwing {
+
+/// Bad command-line usage (exit code 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parsed arguments of one subcommand.
+class CliArgs {
+ public:
+  /// Parses `args`; `with_value` are options taking a value, `flags` options without one.
+  CliArgs(const std::vector<std::string>& args, const std::set<std::string>& with_value,
+          const std::set<std::string>& flags, size_t positional_min, size_t positional_max);
+
+  const std::vector<std::string>& positional() const { return pos_; }
+  bool has(const std::string& opt) const { return values_.count(opt) || flags_.count(opt); }
+  std::string value(const std::string& opt, const std::string& def = "") const;
+  /// Integer option in [lo, hi].
+  long integer(const std::string& opt, long def, long lo, long hi) const;
+  /// Number option in [lo, hi].
+  double number(const std::string& opt, double def, double lo, double hi) const;
+
+ private:
+  std::vector<std::string> pos_;
+  std::map<std::string, std::string> values_;
+  std::set<std::string> flags_;
+};
+
+}  // namespace tiltwing

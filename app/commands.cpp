@@ -1,0 +1,54 @@
+#include "app/commands.h"
+
+#include <iostream>
+
+#include "app/cli.h"
+#include "app/exit_codes.h"
+#include "app/yaml_reader.h"
+#include "planner/atomic_file.h"
+#include "planner/path.h"
+#include "planner/plan_csv.h"
+#include "planner/planner.h"
+#include "sim/aircraft_loader.h"
+
+namespace tiltwing {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"plan", "plan a robust minimum-energy transition (paper's Algorithm 1)",
+       "tiltwing plan SCENARIO [--out DIR]", runPlan},
+  };
+  return list;
+}
+
+int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
+  try {
+    return cmd.run(args);
+  } catch (const UsageError& e) {
+    std::cerr << "tiltwing " << cmd.name << ": " << e.what() << "\nusage: " << cmd.usage << "\n";
+    return kExitBadInput;
+  } catch (const ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ModelError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PlanFileError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PathError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PlannerInputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitOutputFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace tiltwing

@@ -1,0 +1,185 @@
+#include "app/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+namespace tiltwing {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+PathSpec readPath(YamlMap m) {
+  PathSpec p;
+  const std::string type = m.requireString("type", {"level", "segments", "polyline", "cosine_climb"});
+  if (type == "level") {
+    p.type = PathSpec::Type::Level;
+    p.length_m = m.requireNumber("length_m", 1e-3, 1e6);
+  } else if (type == "segments") {
+    p.type = PathSpec::Type::Segments;
+    auto segs = m.mapList("segments");
+    if (segs.empty()) m.fail("segments", "needs at least one segment");
+    for (auto& s : segs) {
+      PathSpec::Segment seg;
+      seg.length_m = s.requireNumber("length_m", 1e-3, 1e6);
+      seg.gamma_deg = s.requireNumber("gamma_deg", -85, 85);
+      s.finish();
+      p.segments.push_back(seg);
+    }
+  } else if (type == "polyline") {
+    p.type = PathSpec::Type::Polyline;
+    if (!m.has("waypoints")) m.fail(nullptr, "missing required key 'path.waypoints'");
+    const auto pts = m.numberTable("waypoints", 2, -1e6, 1e6);
+    if (pts.size() < 2) m.fail("waypoints", "needs at least 2 waypoints [x_m, alt_m]");
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (i > 0 && !(pts[i][0] > pts[i - 1][0])) {
+        m.fail("waypoints", "waypoint " + std::to_string(i) + " doubles back: x must increase strictly");
+      }
+      p.way_x.push_back(pts[i][0]);
+      p.way_alt.push_back(pts[i][1]);
+    }
+    if (p.way_x[0] != 0) m.fail("waypoints", "the first waypoint must have x = 0");
+    p.smooth = m.boolean("smooth", false);
+  } else {
+    p.type = PathSpec::Type::CosineClimb;
+    p.climb_height_m = m.requireNumber("height_m", -1e5, 1e5);
+    p.climb_length_m = m.requireNumber("length_m", 1e-3, 1e6);
+  }
+  m.finish();
+  try {
+    Path check(p);  // catches steep legs and the like with the same message the planner would give
+  } catch (const PathError& e) {
+    m.fail(nullptr, e.what());
+  }
+  return p;
+}
+
+void readMesh(YamlMap m, MeshSettings* s) {
+  s->steps = m.integer("steps", s->steps, 2, 2000000);
+  s->step_m = m.number("step_m", s->step_m, 0, 1e6);
+  if (m.has("steps") && m.has("step_m")) m.fail("step_m", "give either 'steps' or 'step_m', not both");
+  s->graded = m.boolean("graded", s->graded);
+  s->grade_factor = m.number("grade_factor", s->grade_factor, 1e-3, 10);
+  s->max_points = m.integer("max_points", s->max_points, 3, 10000000);
+  m.finish();
+}
+
+void readBoundary(YamlMap m, BoundaryConditions* b) {
+  b->v0 = m.requireNumber("V0_mps", 0, 1e3);
+  b->vf = m.requireNumber("Vf_mps", 0, 1e3);
+  b->iw0 = m.requireNumber("iw0_deg", -180, 180) * kDeg;
+  b->omega0 = m.number("omega0_dps", 0, -1e3, 1e3) * kDeg;
+  b->gamma0 = m.number("gamma0_deg", 0, -90, 90) * kDeg;
+  m.finish();
+}
+
+void readP1(YamlMap m, SpeedProfileSettings* s, LoopSettings* loop) {
+  s->v_min = m.number("V_min_mps", s->v_min, 1e-3, 1e3);
+  s->time_weight = m.number("time_weight", s->time_weight, 0, 1e6);
+  s->drag_device = m.number("drag_device", s->drag_device, 0, 1e6);
+  const std::string solver = m.string("solver", "auto", {"auto", "clp", "glpk", "ipopt", "cutting_plane"});
+  s->solver = solver == "clp"     ? SpeedProfileSettings::Solver::Clp
+              : solver == "glpk"  ? SpeedProfileSettings::Solver::Glpk
+              : solver == "ipopt" ? SpeedProfileSettings::Solver::Ipopt
+              : solver == "cutting_plane" ? SpeedProfileSettings::Solver::CuttingPlane
+                                          : SpeedProfileSettings::Solver::Auto;
+  s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 1000000));
+  s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
+  loop->fix_initial_trim = m.boolean("fix_initial_trim", loop->fix_initial_trim);
+  m.finish();
+}
+
+void readDc(YamlMap m, DcSettings* s) {
+  s->degree = static_cast<int>(m.integer("degree", s->degree, 2, 40));
+  if (s->degree % 2) m.fail("degree", "must be even (2n in the paper)");
+  const auto range = m.numbers("alpha_fit_deg", {s->alpha_lo / kDeg, s->alpha_hi / kDeg}, 2, -90, 90);
+  if (!(range[0] < range[1])) m.fail("alpha_fit_deg", "needs lower < upper");
+  s->alpha_lo = range[0] * kDeg;
+  s->alpha_hi = range[1] * kDeg;
+  s->fit_samples = static_cast<int>(m.integer("fit_samples", s->fit_samples, 3, 100000));
+  if (s->fit_samples <= s->degree) m.fail("fit_samples", "must exceed the polynomial degree");
+  const auto grid = m.numbers("grid", {double(s->grid_speed), double(s->grid_tau)}, 2, 2, 1000);
+  if (grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1])) m.fail("grid", "expected two whole numbers");
+  s->grid_speed = static_cast<int>(grid[0]);
+  s->grid_tau = static_cast<int>(grid[1]);
+  s->weights = m.string("weights", "speed", {"speed", "energy"}) == "energy" ? DcSettings::Weights::Energy
+                                                                              : DcSettings::Weights::Speed;
+  s->mode = m.string("mode", "table", {"table", "per_step"}) == "per_step" ? DcSettings::Mode::PerStep
+                                                                           : DcSettings::Mode::Table;
+  m.finish();
+}
+
+void readTube(YamlMap m, TubeSettings* s) {
+  s->alpha_e_max = m.number("alpha_e_max_deg", s->alpha_e_max / kDeg, 0.1, 90) * kDeg;
+  s->thrust_limit = m.boolean("thrust_limit", s->thrust_limit);
+  s->refit_half_width = m.number("refit_half_width_deg", s->refit_half_width / kDeg, 0.01, 90) * kDeg;
+  if (m.has("iw_final_deg")) {
+    s->has_iw_final = true;
+    s->iw_final = m.number("iw_final_deg", 0, -180, 180) * kDeg;
+  }
+  s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 100000));
+  s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
+  s->print_level = static_cast<int>(m.integer("print_level", s->print_level, 0, 12));
+  m.finish();
+}
+
+void readLoop(YamlMap m, LoopSettings* s) {
+  s->outer_max_iter = static_cast<int>(m.integer("outer_max_iter", s->outer_max_iter, 1, 1000));
+  s->inner_max_iter = static_cast<int>(m.integer("inner_max_iter", s->inner_max_iter, 1, 1000));
+  s->eps_outer = m.number("eps_deg", s->eps_outer / kDeg, 0, 90) * kDeg;
+  s->eps_tube = m.number("tube_eps_deg", s->eps_tube / kDeg, 0, 90) * kDeg;
+  s->lqr_q_iw = m.number("guess_q_iw", s->lqr_q_iw, 1e-9, 1e9);
+  s->lqr_q_rate = m.number("guess_q_rate", s->lqr_q_rate, 1e-9, 1e9);
+  m.finish();
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ScenarioError(file + ": the scenario is empty");
+  YamlMap m(root, file, "");
+  Scenario sc;
+  sc.file = file;
+  sc.name = m.string("name", fs::path(file).stem().string());
+  sc.description = m.string("description", "");
+  const fs::path base = fs::path(file).parent_path();
+  const std::string aircraft = m.requireString("aircraft");
+  sc.aircraft = (fs::path(aircraft).is_absolute() ? fs::path(aircraft) : base / aircraft).lexically_normal().string();
+  if (!fs::exists(sc.aircraft)) m.fail("aircraft", "model file '" + sc.aircraft + "' does not exist");
+  sc.path = readPath(m.requireMap("path"));
+  if (auto s = m.map("mesh")) readMesh(*s, &sc.planner.mesh);
+  readBoundary(m.requireMap("boundary"), &sc.boundary);
+  if (auto s = m.map("p1")) readP1(*s, &sc.planner.p1, &sc.planner.loop);
+  if (auto s = m.map("dc")) readDc(*s, &sc.planner.dc);
+  if (auto s = m.map("tube")) readTube(*s, &sc.planner.tube);
+  if (auto s = m.map("planner")) readLoop(*s, &sc.planner.loop);
+  if (auto s = m.map("output")) {
+    sc.output.dir = s->string("dir", "");
+    s->finish();
+  }
+  if (sc.output.dir.empty()) sc.output.dir = "out/" + sc.name;
+  m.finish();
+  return sc;
+}
+
+Scenario loadScenario(const std::string& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw ScenarioError(file + ": scenario file does not exist or is not a file");
+  std::ifstream in(file);
+  if (!in) throw ScenarioError(file + ": cannot open scenario file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseScenario(text, file);
+}
+
+}  // namespace tiltwing

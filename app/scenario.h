@@ -1,0 +1,35 @@
+// A scenario file: aircraft, path, boundary conditions and the settings of every stage.
+#pragma once
+
+#include <string>
+
+#include "app/yaml_reader.h"
+#include "planner/path.h"
+#include "planner/planner.h"
+
+namespace tiltwing {
+
+/// Output settings (scenario section `output`).
+struct OutputSettings {
+  std::string dir;  // default output folder when --out is not given (relative to the working directory)
+};
+
+/// A fully validated scenario.
+struct Scenario {
+  std::string file;            // the YAML file as given
+  std::string name;            // `name`, or the file's stem
+  std::string description;
+  std::string aircraft;        // resolved path of the MJCF model
+  PathSpec path;
+  BoundaryConditions boundary;
+  PlannerSettings planner;
+  OutputSettings output;
+};
+
+/// Reads and validates a scenario file; throws ScenarioError naming the file, line and key.
+Scenario loadScenario(const std::string& file);
+
+/// Parses a scenario from YAML text; `file` labels errors and anchors relative paths.
+Scenario parseScenario(const std::string& text, const std::string& file);
+
+}  // namespace tiltwing

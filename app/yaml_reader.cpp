@@ -1,0 +1,211 @@
+#include "app/yaml_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace tiltwing {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}  // namespace
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) {
+    throw ScenarioError(where(node_) + ": " + (path_.empty() ? "the document" : "key '" + path_ + "'") +
+                        ": expected a mapping of keys");
+  }
+  // yaml-cpp keeps duplicate keys silently; a scenario must not
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) throw ScenarioError(where(kv.first) + ": duplicate key '" + keyPath(k.c_str()) + "'");
+  }
+}
+
+std::string YamlMap::where(const YAML::Node& n) const {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return file_;
+  return file_ + ":" + std::to_string(m.line + 1);
+}
+
+std::string YamlMap::keyPath(const char* key) const {
+  if (!key) return path_;
+  return path_.empty() ? std::string(key) : path_ + "." + key;
+}
+
+void YamlMap::fail(const char* key, const std::string& reason) const {
+  const YAML::Node& c = node_;
+  YAML::Node n = key && c[key] ? c[key] : c;
+  throw ScenarioError(where(n) + ": key '" + keyPath(key) + "': " + reason);
+}
+
+bool YamlMap::has(const char* key) const {
+  const YAML::Node& c = node_;
+  return static_cast<bool>(c[key]);
+}
+
+YAML::Node YamlMap::get(const char* key) {
+  used_.insert(key);
+  const YAML::Node& c = node_;  // const access never inserts
+  YAML::Node n = c[key];
+  if (n && n.IsNull()) fail(key, "has no value");
+  return n;
+}
+
+double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
+  if (!n.IsScalar()) throw ScenarioError(where(n) + ": key '" + key + "': expected a number");
+  const std::string& s = n.Scalar();
+  double v = 0;
+  size_t used = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size()) {
+    throw ScenarioError(where(n) + ": key '" + key + "': expected a number, got '" + s + "'");
+  }
+  if (!std::isfinite(v)) throw ScenarioError(where(n) + ": key '" + key + "': must be finite, got '" + s + "'");
+  return v;
+}
+
+double YamlMap::number(const char* key, double def, double lo, double hi) {
+  YAML::Node n = get(key);
+  if (!n) return def;
+  const double v = toNumber(n, keyPath(key));
+  if (v < lo || v > hi) fail(key, "value " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
+  return v;
+}
+
+double YamlMap::requireNumber(const char* key, double lo, double hi) {
+  if (!has(key)) fail(nullptr, "missing required key '" + keyPath(key) + "'");
+  return number(key, 0, lo, hi);
+}
+
+long YamlMap::integer(const char* key, long def, long lo, long hi) {
+  YAML::Node n = get(key);
+  if (!n) return def;
+  const double v = toNumber(n, keyPath(key));
+  if (v != std::floor(v) || std::fabs(v) > 9e15) fail(key, "expected a whole number, got " + n.Scalar());
+  if (v < lo || v > hi) fail(key, "value " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
+  return static_cast<long>(v);
+}
+
+bool YamlMap::boolean(const char* key, bool def) {
+  YAML::Node n = get(key);
+  if (!n) return def;
+  if (!n.IsScalar()) fail(key, "expected true or false");
+  const std::string& s = n.Scalar();
+  if (s == "true" || s == "True" || s == "yes") return true;
+  if (s == "false" || s == "False" || s == "no") return false;
+  fail(key, "expected true or false, got '" + s + "'");
+}
+
+std::string YamlMap::string(const char* key, const std::string& def, std::initializer_list<const char*> options) {
+  YAML::Node n = get(key);
+  if (!n) return def;
+  if (!n.IsScalar()) fail(key, "expected a string");
+  const std::string s = n.Scalar();
+  if (options.size() == 0) return s;
+  std::string list;
+  for (const char* o : options) {
+    if (s == o) return s;
+    list += (list.empty() ? "" : ", ") + std::string(o);
+  }
+  fail(key, "unknown value '" + s + "' (expected one of: " + list + ")");
+}
+
+std::string YamlMap::requireString(const char* key, std::initializer_list<const char*> options) {
+  if (!has(key)) fail(nullptr, "missing required key '" + keyPath(key) + "'");
+  return string(key, "", options);
+}
+
+std::vector<double> YamlMap::numbers(const char* key, std::vector<double> def, size_t size, double lo, double hi) {
+  YAML::Node n = get(key);
+  if (!n) return def;
+  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  if (size ? n.size() != size : n.size() == 0) {
+    fail(key, size ? "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size())
+                   : std::string("expected a non-empty list"));
+  }
+  std::vector<double> out;
+  for (const auto& e : n) {
+    const double v = toNumber(e, keyPath(key));
+    if (v < lo || v > hi) fail(key, "value " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> YamlMap::numberTable(const char* key, size_t size, double lo, double hi) {
+  YAML::Node n = get(key);
+  std::vector<std::vector<double>> out;
+  if (!n) return out;
+  if (!n.IsSequence() || n.size() == 0) fail(key, "expected a non-empty list of [" + std::to_string(size) + " numbers]");
+  for (const auto& row : n) {
+    if (!row.IsSequence() || row.size() != size) {
+      throw ScenarioError(where(row) + ": key '" + keyPath(key) + "': each entry must be a list of " +
+                          std::to_string(size) + " numbers");
+    }
+    std::vector<double> r;
+    for (const auto& e : row) {
+      const double v = toNumber(e, keyPath(key));
+      if (v < lo || v > hi) {
+        throw ScenarioError(where(e) + ": key '" + keyPath(key) + "': value " + fmt(v) + " is outside [" + fmt(lo) +
+                            ", " + fmt(hi) + "]");
+      }
+      r.push_back(v);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::optional<YamlMap> YamlMap::map(const char* key) {
+  YAML::Node n = get(key);
+  if (!n) return std::nullopt;
+  if (!n.IsMap()) fail(key, "expected a mapping of keys");
+  return YamlMap(n, file_, keyPath(key));
+}
+
+YamlMap YamlMap::requireMap(const char* key) {
+  if (!has(key)) fail(nullptr, "missing required section '" + keyPath(key) + "'");
+  return *map(key);
+}
+
+std::vector<YamlMap> YamlMap::mapList(const char* key) {
+  YAML::Node n = get(key);
+  std::vector<YamlMap> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "expected a list");
+  for (size_t i = 0; i < n.size(); ++i) {
+    out.emplace_back(n[i], file_, keyPath(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void YamlMap::finish() const {
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!used_.count(k)) {
+      throw ScenarioError(where(kv.first) + ": unknown key '" + keyPath(k.c_str()) + "'");
+    }
+  }
+}
+
+YAML::Node loadYamlFile(const std::string& file) {
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(file + ": cannot open scenario file");
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace tiltwing

@@ -1,0 +1,73 @@
+// Strict, typed reading of a YAML scenario: every key is declared by the code that reads it,
+// unknown keys, wrong types and out-of-range values are errors that name the file, line and key.
+#pragma once
+
+#include <initializer_list>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace tiltwing {
+
+/// Invalid scenario input; the message already names the file, line and key.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A YAML mapping being read; call finish() once all known keys are read.
+class YamlMap {
+ public:
+  /// Wraps `node` (must be a map) found at dotted `path` in `file`.
+  YamlMap(YAML::Node node, std::string file, std::string path);
+
+  bool has(const char* key) const;
+  /// Optional number in [lo, hi]; finite by construction.
+  double number(const char* key, double def, double lo, double hi);
+  /// Required number in [lo, hi].
+  double requireNumber(const char* key, double lo, double hi);
+  /// Optional integer in [lo, hi].
+  long integer(const char* key, long def, long lo, long hi);
+  bool boolean(const char* key, bool def);
+  /// Optional string; empty `options` accepts any.
+  std::string string(const char* key, const std::string& def, std::initializer_list<const char*> options = {});
+  std::string requireString(const char* key, std::initializer_list<const char*> options = {});
+  /// Optional list of numbers, each in [lo, hi], with `size` entries (0: any size >= 1).
+  std::vector<double> numbers(const char* key, std::vector<double> def, size_t size, double lo, double hi);
+  /// Optional nested map.
+  std::optional<YamlMap> map(const char* key);
+  /// Required nested map.
+  YamlMap requireMap(const char* key);
+  /// Optional list of maps.
+  std::vector<YamlMap> mapList(const char* key);
+  /// Optional list of numeric lists (e.g. waypoints), each with `size` entries.
+  std::vector<std::vector<double>> numberTable(const char* key, size_t size, double lo, double hi);
+
+  /// Errors for every key that was never read.
+  void finish() const;
+
+  /// An error located at `key` (or at the map itself when key is null).
+  [[noreturn]] void fail(const char* key, const std::string& reason) const;
+
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  YAML::Node get(const char* key);
+  std::string where(const YAML::Node& n) const;
+  std::string keyPath(const char* key) const;
+  double toNumber(const YAML::Node& n, const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> used_;
+};
+
+/// Parses a YAML file; syntax errors become ScenarioError with file and line.
+YAML::Node loadYamlFile(const std::string& file);
+
+}  // namespace tiltwing

@@ -1,0 +1,1 @@
+# benchmarks (Google Benchmark and the planner scaling table)

@@ -1,0 +1,10 @@
+# planner: the paper's Algorithm 1. Depends on Eigen and the solvers only (never MuJoCo or OpenGL).
+add_library(tiltwing_planner
+  aerodynamics.cpp
+  atomic_file.cpp
+  path.cpp
+  plan_csv.cpp
+)
+target_include_directories(tiltwing_planner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tiltwing_planner PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::IPOPT PkgConfig::CLP tiltwing::glpk ${TILTWING_NLOPT})

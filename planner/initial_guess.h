@@ -1,0 +1,37 @@
+// Initial feasible guess for P2-double-dagger (NOTES.md): trim alpha per step, a torque sequence that
+// tracks the trim tiltwing angle within the torque limits, and a simulation of (29)-(31).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/aircraft_params.h"
+
+namespace tiltwing {
+
+/// Trim angles of attack f_k(alpha) = m g cos gamma*_k + m E_k gamma*'_k, solved with NLopt LD_SLSQP.
+struct TrimResult {
+  std::vector<double> alpha;  // (N) trim alpha per step [rad]
+  bool ok = true;
+  int fail_step = -1;         // first step without a trim, if any
+  std::string message;
+};
+
+/// Solves the trim of every step within [alpha_lo_k, alpha_hi_k]; `f(k, alpha)` is the normal force.
+TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
+                      const std::vector<double>& alpha_lo, const std::vector<double>& alpha_hi, double alpha_start);
+
+/// Time-varying LQR of the discrete tilt dynamics (30)-(31) about a reference, with saturation.
+struct TiltTracker {
+  std::vector<double> k_iw, k_zeta;  // (N) feedback gains on (i_w - i_ref, zeta - zeta_ref) [N m/rad, N m/(rad/m)]
+  std::vector<double> m_ff;          // (N) feedforward torque [N m]
+  std::vector<double> iw_ref, zeta_ref;  // (N+1) reference [rad], [rad/m]
+};
+
+/// Designs the tracker for reference i_ref (N+1) on steps delta (N) with energies E (N+1).
+/// q_iw and q_rate weight the angle [rad] and rate [rad/s] errors against torque / M_bar.
+TiltTracker designTiltTracker(const AircraftParams& p, const std::vector<double>& delta, const std::vector<double>& energy,
+                              const std::vector<double>& iw_ref, double q_iw, double q_rate);
+
+}  // namespace tiltwing

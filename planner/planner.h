@@ -1,0 +1,105 @@
+// Algorithm 1 of the paper: P1, the DC table, the initial guess, the sequential tube program P2-double-dagger
+// with its inner and outer loops, and the reconstruction of thrust, speed and time (26)-(27).
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/aircraft_params.h"
+#include "planner/dc_decomposition.h"
+#include "planner/path.h"
+#include "planner/plan.h"
+#include "planner/solve_status.h"
+#include "planner/speed_profile.h"
+#include "planner/tube_program.h"
+
+namespace tiltwing {
+
+/// Inconsistent planner input found before solving (exit code 2 at the command line).
+class PlannerInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Boundary conditions of the transition (scenario section `boundary`, Table II).
+struct BoundaryConditions {
+  double v0 = 0.5;                 // V(s_0) [m/s]
+  double vf = 40;                  // V(s_f) [m/s]
+  double iw0 = 75 * M_PI / 180;    // i_w(s_0) [rad]
+  double omega0 = 0;               // d i_w / dt at s_0 [rad/s]
+  double gamma0 = 0;               // gamma(s_0) [rad]
+};
+
+/// Path mesh (scenario section `mesh`).
+struct MeshSettings {
+  long steps = 1000;               // N of the uniform mesh (ignored if step_m > 0)
+  double step_m = 0;               // uniform step [m]; 0: length / steps
+  bool graded = true;              // refine where the P1 speed is low (NOTES.md: low-speed stiffness)
+  double grade_factor = 0.5;       // c in delta_k <= c min(m E_k / |f'_k|, E_k / a_max)
+  long max_points = 200000;        // guard against a runaway graded mesh
+};
+
+/// Loop limits and tolerances of Algorithm 1 (scenario section `planner`).
+struct LoopSettings {
+  int outer_max_iter = 1;          // P1 / outer gamma* <- gamma iterations (paper: 1)
+  int inner_max_iter = 3;          // P2-double-dagger iterations per outer iteration (paper: 3)
+  double eps_outer = 1 * M_PI / 180;    // epsilon of the outer test max|gamma* - gamma| [rad]
+  double eps_tube = 1e-4 * M_PI / 180;  // inner loop stops when the tube width is below this [rad]
+  bool fix_initial_trim = true;    // fix tau_0, tau_1 in P1 to the trim at alpha_0 (NOTES.md)
+  double lqr_q_iw = 1.0;           // initial-guess tilt tracker: weight on (i_w error / 1 deg)^2
+  double lqr_q_rate = 1.0;         //   and on (tilt-rate error / 1 deg/s)^2, against (M / M_bar)^2
+};
+
+/// Everything the planner needs besides the aircraft, the path and the boundary conditions.
+struct PlannerSettings {
+  MeshSettings mesh;
+  SpeedProfileSettings p1;
+  DcSettings dc;
+  TubeSettings tube;
+  LoopSettings loop;
+};
+
+/// One P2-double-dagger iteration as reported in summary.json.
+struct IterationRecord {
+  int outer = 0, inner = 0;
+  double objective = 0;            // sum theta_k^2 delta_k / sqrt(E_k) [rad^2 s]
+  double tube_width_max_deg = 0;   // max over k of the tight tube width [deg]
+  double gamma_dev_max_deg = 0;    // max |gamma - gamma*| of the updated guess [deg]
+  double time_s = 0;               // wall time of the solve [s]
+  SolveStatus status = SolveStatus::NumericalError;
+  int solver_iterations = 0;
+};
+
+/// The planner's result and diagnostics.
+struct PlanResult {
+  SolveStatus status = SolveStatus::NumericalError;
+  std::string diagnosis;                 // binding constraint and step k when not solved
+  Plan plan;
+  SolveStatus p1_status = SolveStatus::NumericalError;
+  double p1_objective = 0, p1_energy = 0, p1_time = 0;  // P1 cost, its energy and time terms
+  std::string p1_solver;
+  std::vector<IterationRecord> iterations;
+  double time_p1 = 0, time_dc = 0, time_p2 = 0, time_total = 0;  // wall times [s]
+  double alt_drop = 0, alt_gain = 0;     // max below / above the start altitude [m]
+  double max_alpha_e = 0;                // [rad]
+  double max_thrust = 0;                 // [N]
+  double duration = 0;                   // t_f [s]
+  int outer_iterations = 0;
+  double final_tube_width = 0;           // [rad]
+  double max_gamma_dev = 0;              // max |gamma - gamma*| [rad]
+  double tube_excursion = 0;             // max distance of the exact-f gamma outside the tube [rad]
+  size_t uniform_points = 0, mesh_points = 0;
+  double min_step = 0, worst_step_gain = 0;
+  DcDecomposition::TableReport dc_report;
+};
+
+/// Progress sink: one line per stage and per iteration.
+using PlanLog = std::function<void(const std::string&)>;
+
+/// Runs Algorithm 1. Throws PlannerInputError for inconsistent input; solver outcomes are in status.
+PlanResult planTransition(const AircraftParams& p, const Path& path, const BoundaryConditions& bc,
+                          const PlannerSettings& s, const PlanLog& log = {});
+
+}  // namespace tiltwing

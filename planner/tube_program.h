@@ -1,0 +1,56 @@
+// Problem P2-double-dagger: the robust tube program (36)-(38) for the tiltwing angle and torque,
+// solved with IPOPT using its exact sparse Jacobian and Hessian.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/aircraft_params.h"
+#include "planner/dc_decomposition.h"
+#include "planner/solve_status.h"
+
+namespace tiltwing {
+
+/// Settings of P2-double-dagger (scenario section `tube`).
+struct TubeSettings {
+  double alpha_e_max = 15 * M_PI / 180;  // |alpha_e| <= alpha_e,max, imposed as per-step alpha bounds [rad]
+  bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
+  int max_iter = 300;                    // IPOPT iterations per solve
+  double tol = 1e-9;                     // IPOPT tolerance (scaled problem)
+  bool has_iw_final = false;             // impose i_w(s_f) = iw_final
+  double iw_final = 0;                   // [rad]
+  int print_level = 0;                   // IPOPT's own output (0: silent)
+};
+
+/// One instance of P2-double-dagger around a guess.
+struct TubeProblem {
+  std::vector<double> delta;          // (N) steps [m]
+  std::vector<double> energy;         // (N+1) E_k [m^2/s^2]
+  std::vector<double> tau;            // (N) P1 virtual input [N]
+  std::vector<double> gamma_ref;      // (N) gamma*_k [rad]
+  std::vector<double> alpha_lo, alpha_hi;  // (N) per-step alpha bounds [rad]
+  std::vector<Quadratic> g, h;        // (N) quadratic refits of the DC pair around alpha°_k
+  std::vector<double> gamma_guess;    // (N) gamma°_k for the linearised gravity of (37) [rad]
+  double iw0 = 0, zeta0 = 0, gamma0 = 0;   // initial state
+};
+
+/// Solution of one P2-double-dagger solve.
+struct TubeSolution {
+  SolveStatus status = SolveStatus::NumericalError;
+  std::vector<double> gamma_lo, gamma_hi;  // (N+1) tube bounds as solved [rad]
+  std::vector<double> iw, zeta;            // (N+1) tiltwing angle [rad] and its path rate [rad/m]
+  std::vector<double> torque;              // (N) [N m]
+  double objective = 0;                    // sum theta_k^2 delta_k / sqrt(E_k) [rad^2 s]
+  int iterations = 0;
+  std::string message;                     // diagnosis when not solved: binding constraint and step
+};
+
+/// Solves P2-double-dagger.
+TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s);
+
+/// Tight tube for given inputs: (36)-(37) propagated with equality from gamma_0 (NOTES.md, reporting).
+void tightTube(const AircraftParams& p, const TubeProblem& prob, const std::vector<double>& iw,
+               std::vector<double>* gamma_lo, std::vector<double>* gamma_hi);
+
+}  // namespace tiltwing

@@ -1,0 +1,6 @@
+add_executable(app_tests
+  scenario_test.cpp
+)
+target_link_libraries(app_tests PRIVATE tiltwing_app GTest::gtest_main)
+target_compile_definitions(app_tests PRIVATE ${TILTWING_TEST_DEFS})
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,85 @@
+// Strict scenario validation: each bad input names the file, the line and the key.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/scenario.h"
+
+namespace tiltwing {
+namespace {
+
+const std::string kDir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
+
+std::string base(const std::string& extra_boundary = "", const std::string& extra = "") {
+  return "name: t\naircraft: ../models/vahana.xml\npath:\n  type: level\n  length_m: 500\n"
+         "boundary:\n  V0_mps: 0.5\n  Vf_mps: 40\n  iw0_deg: 75\n" +
+         extra_boundary + extra;
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenario(text, kDir + "inline.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, MinimalScenarioParses) {
+  const Scenario sc = parseScenario(base(), kDir + "inline.yaml");
+  EXPECT_EQ(sc.name, "t");
+  EXPECT_DOUBLE_EQ(sc.boundary.vf, 40);
+  EXPECT_NEAR(sc.boundary.iw0, 75 * M_PI / 180, 1e-15);
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = errorOf(base("  V_final: 3\n"));
+  EXPECT_NE(e.find("inline.yaml:10"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'boundary.V_final'"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypeIsReported) {
+  const std::string e = errorOf(base("", "p1:\n  time_weight: fast\n"));
+  EXPECT_NE(e.find("inline.yaml:11"), std::string::npos) << e;
+  EXPECT_NE(e.find("p1.time_weight"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+}
+
+TEST(Scenario, OutOfRangeIsReported) {
+  const std::string e = errorOf(base("", "tube:\n  alpha_e_max_deg: 120\n"));
+  EXPECT_NE(e.find("tube.alpha_e_max_deg"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside"), std::string::npos) << e;
+}
+
+TEST(Scenario, MissingModelIsReported) {
+  std::string t = base();
+  t.replace(t.find("../models/vahana.xml"), 20, "../models/none.xml");
+  const std::string e = errorOf(t);
+  EXPECT_NE(e.find("'aircraft'"), std::string::npos) << e;
+  EXPECT_NE(e.find("none.xml"), std::string::npos) << e;
+}
+
+TEST(Scenario, DuplicateKeyIsReported) {
+  const std::string e = errorOf(base("  Vf_mps: 30\n"));
+  EXPECT_NE(e.find("duplicate key 'boundary.Vf_mps'"), std::string::npos) << e;
+}
+
+TEST(Scenario, NonFiniteNumberIsReported) {
+  const std::string e = errorOf(base("  gamma0_deg: .nan\n"));
+  EXPECT_NE(e.find("boundary.gamma0_deg"), std::string::npos) << e;
+}
+
+TEST(Scenario, PathThatDoublesBackIsReported) {
+  const std::string t = "aircraft: ../models/vahana.xml\npath:\n  type: polyline\n  waypoints: [[0, 0], [100, 0], [90, 5]]\n"
+                        "boundary:\n  V0_mps: 0.5\n  Vf_mps: 40\n  iw0_deg: 75\n";
+  const std::string e = errorOf(t);
+  EXPECT_NE(e.find("doubles back"), std::string::npos) << e;
+}
+
+TEST(Scenario, SyntaxErrorHasLine) {
+  const std::string e = errorOf("name: t\npath: [1, 2\n");
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace tiltwing

@@ -1,0 +1,6 @@
+add_executable(sim_tests
+  aircraft_loader_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE tiltwing_sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
