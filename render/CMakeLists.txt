@@ -1,3 +1,12 @@
-# render: OSMesa off-screen rendering, video encoding and figures (placeholder until its issue).
-add_library(tiltwing_render INTERFACE)
-target_link_libraries(tiltwing_render INTERFACE tiltwing_sim)
+# render: OSMesa off-screen rendering of the MuJoCo scene, H.264 video through libav, PNG figures.
+# Owns OpenGL, OSMesa, libav and libpng; depends on sim/ only for the model loader.
+add_library(tiltwing_render
+  flight_log.cpp
+  gl_context.cpp
+  mj_error_scope.cpp
+  scene_renderer.cpp
+)
+target_include_directories(tiltwing_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tiltwing_render
+  PUBLIC tiltwing_sim mujoco::mujoco
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PNG::PNG Threads::Threads)

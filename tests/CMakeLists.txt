@@ -8,3 +8,4 @@ set(TILTWING_TEST_DEFS
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(app)
+add_subdirectory(render)
