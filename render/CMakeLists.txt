@@ -4,7 +4,9 @@ add_library(tiltwing_render
   flight_log.cpp
   gl_context.cpp
   mj_error_scope.cpp
+  png_writer.cpp
   scene_renderer.cpp
+  video_encoder.cpp
 )
 target_include_directories(tiltwing_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_render
