@@ -1,6 +1,16 @@
 # sim: the MuJoCo model, aerodynamic callbacks, wind and tracking control.
 add_library(tiltwing_sim
+  aero_callback.cpp
+  aerodynamics.cpp
+  aircraft_indices.cpp
   aircraft_loader.cpp
+  mujoco_messages.cpp
+  plan_reference.cpp
+  sim_log.cpp
+  simulator.cpp
+  tracking_controller.cpp
+  tracking_metrics.cpp
+  wind.cpp
 )
 target_include_directories(tiltwing_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_sim PUBLIC tiltwing_planner mujoco::mujoco)

@@ -1,5 +1,9 @@
 add_executable(sim_tests
+  aero_callback_test.cpp
+  aerodynamics_test.cpp
   aircraft_loader_test.cpp
+  mujoco_test_env.cpp
+  paper_reference.cpp
 )
 target_link_libraries(sim_tests PRIVATE tiltwing_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})

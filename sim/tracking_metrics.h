@@ -1,0 +1,57 @@
+// How well a simulation tracked its plan: the `tracking` object of summary.json.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "planner/plan.h"
+#include "sim/sim_log.h"
+
+namespace tiltwing {
+
+/// Nearest-point queries on the planned trajectory, the polyline through the plan's (x_k, alt_k).
+class PlanTrack {
+ public:
+  explicit PlanTrack(const Plan& plan);
+  /// Signed distance from (x, alt) to the polyline, positive to the left of the direction of travel
+  /// (above, in forward flight); *k and *f locate the nearest point: segment k, fraction f in [0, 1].
+  double crossTrack(double x, double alt, size_t* k, double* f) const;
+
+ private:
+  std::vector<double> x_, alt_;  // (N+1) plan points
+};
+
+/// Tracking figures of one simulation (angles in degrees, as reported).
+struct TrackingMetrics {
+  std::string controller;
+  double max_alt_dev_m = 0;           // max |alt - alt_ref(t)|
+  double rms_alt_dev_m = 0;           // RMS of the same
+  double rms_path_dev_m = 0;          // RMS cross-track distance to the planned trajectory
+  double max_path_dev_m = 0;          // max of the same
+  double max_speed_err_mps = 0;       // max |V - V_ref(t)|, V relative to the air
+  double max_alpha_e_deg = 0;         // max |alpha_e|
+  double max_theta_deg = 0;           // max |theta| (the pitch hold's error)
+  double max_iw_err_deg = 0;          // max |i_w - i_w,ref(t)|
+  double tube_exit_fraction = 0;      // share of samples with gamma outside the planned tube
+  double saturation_fraction = 0;     // share of control ticks with T or M at a limit after feedback
+  double thrust_saturation_fraction = 0, torque_saturation_fraction = 0;
+  double energy_J = 0;                // integral of T V cos(alpha) dt
+  double final_speed_err_mps = 0;     // V(t_end) - V_f (signed)
+  double final_alt_dev_m = 0;         // alt(t_end) - alt_ref(t_end)
+  double duration_s = 0;              // simulated time
+  long steps = 0;                     // physics steps
+  double steps_per_s = 0;             // physics steps per wall-clock second, stepping loop only
+  double real_time_factor = 0;        // simulated seconds per wall-clock second
+  double design_s = 0;                // controller design time (tvlqr linearisation and Riccati)
+};
+
+/// Fills the log's gamma_lo/gamma_hi columns with the plan's tube at each row's nearest plan point.
+void fillTubeColumns(const Plan& plan, SimLog* log);
+
+/// Computes the metrics from a complete log (fixed rate log_dt) and the plan; saturation counts are
+/// the number of control ticks with each input saturated (any: either of them) out of `ticks`.
+TrackingMetrics computeTrackingMetrics(const Plan& plan, const SimLog& log, double log_dt, long ticks,
+                                       long thrust_sat, long torque_sat, long any_sat);
+
+}  // namespace tiltwing
