@@ -1,1 +1,6 @@
 # benchmarks (Google Benchmark and the planner scaling table)
+
+# render: end-to-end video fps at 1280x720 beside bare mjr_render + mjr_readPixels
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE tiltwing_render benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -49,7 +49,6 @@ SceneRenderer::SceneRenderer(const GlContext&, const mjModel* model, const Scene
   scene_.made = true;
   scn_.flags[mjRND_SHADOW] = o.shadows;
   scn_.flags[mjRND_REFLECTION] = o.reflections;
-  scn_.flags[mjRND_SKYBOX] = 0;
   mjr_makeContext(m, &con_, o.font_scale);
   context_.made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);

@@ -1,0 +1,175 @@
+#include "render/flight_scenery.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tiltwing {
+
+namespace {
+
+constexpr double kRadToDeg = 180 / M_PI;
+
+void setColor(mjvGeom* g, const float rgba[4], float emission) {
+  for (int i = 0; i < 4; ++i) g->rgba[i] = rgba[i];
+  g->emission = emission;
+  g->specular = 0;
+  g->reflectance = 0;
+}
+
+}  // namespace
+
+FlightScenery::FlightScenery(const Plan& plan, const FlightLog& log, const ScenerySettings& s) : s_(s) {
+  px_ = plan.x;
+  pz_ = plan.alt;
+  const size_t n = plan.size();
+  up_z_.resize(n), lo_z_.resize(n), ux_.resize(n), lx_.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    // offset along the path normal (-sin g*, cos g*) by the bound's angle from gamma*, scaled for view
+    const double g = plan.gamma_ref[k];
+    const double up = s.tube_m_per_deg * (plan.gamma_hi[k] - g) * kRadToDeg;
+    const double down = s.tube_m_per_deg * (plan.gamma_lo[k] - g) * kRadToDeg;
+    ux_[k] = plan.x[k] - std::sin(g) * up;
+    up_z_[k] = plan.alt[k] + std::cos(g) * up;
+    lx_[k] = plan.x[k] - std::sin(g) * down;
+    lo_z_[k] = plan.alt[k] + std::cos(g) * down;
+  }
+  tx_ = log.x;
+  tz_ = log.alt;
+  tt_ = log.t;
+  z_min_ = std::min(*std::min_element(pz_.begin(), pz_.end()), *std::min_element(tz_.begin(), tz_.end()));
+  z_max_ = std::max(*std::max_element(pz_.begin(), pz_.end()), *std::max_element(tz_.begin(), tz_.end()));
+}
+
+void FlightScenery::addPolyline(SceneRenderer& r, const std::vector<double>& x, const std::vector<double>& z,
+                                size_t end, double x_lo, double x_hi, double step, float width_px,
+                                const float rgba[4]) const {
+  end = std::min(end, x.size());
+  if (end < 2) return;
+  // x is (nearly) monotone along a transition: start at the first point inside the span
+  size_t k = static_cast<size_t>(std::lower_bound(x.begin(), x.begin() + end, x_lo) - x.begin());
+  k = k > 0 ? k - 1 : 0;
+  size_t prev = k;
+  for (size_t i = k + 1; i < end; ++i) {
+    const bool last = i + 1 == end;
+    const double dx = x[i] - x[prev], dz = z[i] - z[prev];
+    if (!last && dx * dx + dz * dz < step * step) continue;
+    mjvGeom* g = r.addGeom();
+    if (!g) return;
+    mjv_makeConnector(g, mjGEOM_LINE, width_px, x[prev], 0, z[prev], x[i], 0, z[i]);
+    setColor(g, rgba, 1);
+    prev = i;
+    if (x[i] > x_hi) break;
+  }
+}
+
+void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewWindow& view) const {
+  const double x_lo = view.x_lo, x_hi = view.x_hi, m_per_px = view.m_per_px;
+  // one segment per ~4 px keeps the curves smooth at any zoom without flooding the scene
+  const double step = 4 * m_per_px;
+  static const float kPath[4] = {1.0f, 0.93f, 0.35f, 1};
+  static const float kEdge[4] = {0.35f, 0.85f, 1.0f, 0.9f};
+  static const float kFill[4] = {0.35f, 0.80f, 1.0f, 0.22f};
+  static const float kTrail[4] = {1.0f, 0.45f, 0.15f, 1};
+  static const float kArrow[4] = {0.95f, 0.15f, 0.10f, 1};
+  static const float kMarker[4] = {1, 1, 1, 0.35f};
+  static const float kPost[4] = {0.95f, 0.95f, 0.95f, 1};
+
+  if (s_.markers) {
+    // distance posts and altitude lines on a plane 14 m behind the flight line; labels sit on
+    // short ticks at the left (altitudes) and in the lower third (distances) of the frame
+    const double y = 14;
+    const double sp = std::max(s_.marker_spacing_m * std::ceil(40 * m_per_px / s_.marker_spacing_m),
+                               s_.marker_spacing_m);
+    const double zb = z_min_ - 30, zt = z_max_ + 15;
+    const double z_label = view.screen_z_lo + 0.34 * (view.screen_z_hi - view.screen_z_lo);
+    for (double xm = std::ceil(x_lo / sp) * sp; xm <= x_hi; xm += sp) {
+      mjvGeom* g = r.addGeom();
+      if (!g) break;
+      mjv_makeConnector(g, mjGEOM_LINE, 2, xm, y, zb, xm, y, zt);
+      setColor(g, kMarker, 1);
+      mjvGeom* l = r.addGeom();
+      if (!l) break;
+      mjv_makeConnector(l, mjGEOM_LINE, 3, xm, y, z_label, xm, y, z_label + 10 * m_per_px);
+      setColor(l, kPost, 1);
+      std::snprintf(l->label, sizeof(l->label), "x %.0f m", xm);
+    }
+    const double asp = std::max(s_.altitude_spacing_m * std::ceil(30 * m_per_px / s_.altitude_spacing_m),
+                                s_.altitude_spacing_m);
+    const double xl = view.screen_x_lo + 0.2 * (view.screen_x_hi - view.screen_x_lo);
+    for (double z = std::ceil((z_min_ - 25) / asp) * asp; z <= zt; z += asp) {
+      mjvGeom* g = r.addGeom();
+      if (!g) break;
+      mjv_makeConnector(g, mjGEOM_LINE, 1, x_lo, y, z, x_hi, y, z);
+      setColor(g, kMarker, 1);
+      // a connector's label sits at its centre: label a short tick instead
+      mjvGeom* l = r.addGeom();
+      if (!l) break;
+      mjv_makeConnector(l, mjGEOM_LINE, 3, xl, y, z, xl + 10 * m_per_px, y, z);
+      setColor(l, kPost, 1);
+      std::snprintf(l->label, sizeof(l->label), "alt %+.0f m", z);
+    }
+  }
+  if (s_.tube) {
+    addPolyline(r, ux_, up_z_, ux_.size(), x_lo, x_hi, step, 2, kEdge);
+    addPolyline(r, lx_, lo_z_, lx_.size(), x_lo, x_hi, step, 2, kEdge);
+    // translucent fill: one thin box per coarse step between the band edges
+    const double fill_step = std::max(step * 4, 0.5);
+    size_t k = static_cast<size_t>(std::lower_bound(px_.begin(), px_.end(), x_lo) - px_.begin());
+    k = k > 0 ? k - 1 : 0;
+    size_t prev = k;
+    for (size_t i = k + 1; i < px_.size(); ++i) {
+      if (px_[i] - px_[prev] < fill_step && i + 1 != px_.size()) continue;
+      const double cx = 0.25 * (ux_[prev] + ux_[i] + lx_[prev] + lx_[i]);
+      const double cz = 0.25 * (up_z_[prev] + up_z_[i] + lo_z_[prev] + lo_z_[i]);
+      const double h = 0.25 * std::fabs(up_z_[prev] + up_z_[i] - lo_z_[prev] - lo_z_[i]);
+      const double dx = px_[i] - px_[prev], dz = pz_[i] - pz_[prev];
+      const double len = std::hypot(dx, dz);
+      prev = i;
+      if (h < 0.5 * m_per_px || len <= 0) continue;
+      mjvGeom* g = r.addGeom();
+      if (!g) break;
+      // box x along the segment, z across it, thin in y
+      const double c = dx / len, s = dz / len;
+      const mjtNum size[3] = {0.5 * len, 0.02, h};
+      const mjtNum pos[3] = {cx, 0, cz};
+      const mjtNum mat[9] = {c, 0, -s, 0, 1, 0, s, 0, c};
+      mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, kFill);
+      g->category = mjCAT_DECOR;
+      setColor(g, kFill, 0.6f);
+      if (px_[i] > x_hi) break;
+    }
+  }
+  if (s_.path) addPolyline(r, px_, pz_, px_.size(), x_lo, x_hi, step, 3, kPath);
+  if (s_.trail) {
+    const size_t end = static_cast<size_t>(std::upper_bound(tt_.begin(), tt_.end(), t) - tt_.begin());
+    addPolyline(r, tx_, tz_, end, x_lo, x_hi, step, 3, kTrail);
+  }
+  if (s_.thrust_arrow && thrust > 0) {
+    const mjModel* m = r.model();
+    const mjData* d = r.data();
+    const int site = mj_name2id(m, mjOBJ_SITE, "thrust_site");
+    const int wing = mj_name2id(m, mjOBJ_BODY, "wing");
+    double o[3] = {d->qpos[0], 0, 0}, a[3] = {1, 0, 0};
+    if (site >= 0) {
+      for (int i = 0; i < 3; ++i) o[i] = d->site_xpos[3 * site + i], a[i] = d->site_xmat[9 * site + 3 * i + 2];
+    } else if (wing >= 0) {
+      for (int i = 0; i < 3; ++i) o[i] = d->xpos[3 * wing + i], a[i] = d->xmat[9 * wing + 3 * i];
+    }
+    const double len = s_.thrust_m_per_kN * thrust / 1000;
+    mjvGeom* g = r.addGeom();
+    if (g) {
+      // in front of the wing (toward the camera at -y) so the fuselage does not hide it
+      const double w = std::max(0.12, 3 * m_per_px);
+      const double y = -0.95;  // just outside the fuselage (radius 0.62) on the camera side
+      // MuJoCo 2.2.2 draws an arrow half as long as its connector (shaft size/3, head size/6)
+      const double c = 2 * len;
+      mjv_makeConnector(g, mjGEOM_ARROW, w, o[0], o[1] + y, o[2], o[0] + a[0] * c, o[1] + y + a[1] * c,
+                        o[2] + a[2] * c);
+      setColor(g, kArrow, 0.35f);
+      g->specular = 0.3f;
+    }
+  }
+}
+
+}  // namespace tiltwing

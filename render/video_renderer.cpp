@@ -1,0 +1,62 @@
+#include "render/video_renderer.h"
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "render/async_encoder.h"
+#include "render/frame_composer.h"
+#include "render/gl_context.h"
+#include "render/progress_bar.h"
+#include "render/video_encoder.h"
+
+namespace tiltwing {
+
+VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog& log, const VideoSettings& s,
+                        const std::string& path) {
+  validateVideoSettings(s);
+  const auto start = std::chrono::steady_clock::now();
+  GlContext gl;
+  FrameComposer frames(gl, model, plan, log, s);
+  VideoEncoderSettings es;
+  es.width = s.width;
+  es.height = s.height;
+  es.fps = s.fps;
+  es.crf = s.crf;
+  es.preset = s.preset;
+  const int n = frames.frameCount();
+  ProgressBar bar("render " + path, n, s.progress ? stderr : nullptr);
+  if (s.threaded_encode) {
+    AsyncVideoEncoder enc(path, es);
+    for (int k = 0; k < n; ++k) {
+      frames.buildScene(k);
+      frames.render();
+      frames.readBottomUp(enc.acquire());
+      enc.submit();
+      bar.update(k + 1);
+    }
+    enc.finish();
+  } else {
+    VideoEncoder enc(path, es);
+    std::vector<std::uint8_t> rgb(static_cast<size_t>(s.width) * s.height * 3);
+    for (int k = 0; k < n; ++k) {
+      frames.buildScene(k);
+      frames.render();
+      frames.readBottomUp(rgb.data());
+      enc.addFrame(rgb.data(), true);
+      bar.update(k + 1);
+    }
+    enc.finish();
+  }
+  bar.finish();
+  VideoReport r;
+  r.path = path;
+  r.frames = n;
+  r.duration_s = static_cast<double>(n) / s.fps;
+  r.speed = frames.speed();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.fps = r.wall_s > 0 ? n / r.wall_s : 0;
+  return r;
+}
+
+}  // namespace tiltwing
