@@ -107,7 +107,7 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
   d->qvel[ix.dof_x] = r0.vx + w0[0];
   d->qvel[ix.dof_z] = r0.vz + w0[1];
   d->qvel[ix.dof_pitch] = 0;
-  d->qvel[ix.dof_tilt] = r0.iw_rate;
+  d->qvel[ix.dof_tilt] = std::isnan(s.initial_tilt_rate) ? r0.iw_rate : s.initial_tilt_rate;
 
   SimLog& log = res.log;
   log.reserve(static_cast<size_t>(n_steps / steps_per_log) + 2);

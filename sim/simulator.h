@@ -2,6 +2,7 @@
 // wind, the paper's aerodynamics in the passive callback, and a fixed-rate log (sim.csv).
 #pragma once
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +43,8 @@ struct SimSettings {
   double blend_speed_mps = 0.05;   // low-speed regularisation of the lift direction (sim/aerodynamics.h)
   double max_airspeed_mps = 200;   // divergence guard on the air-relative speed
   double max_deviation_m = 5000;   // divergence guard on the distance from the reference position
+  double initial_tilt_rate = NAN;  // d i_w/dt at the start [rad/s]; NaN: the slope of the plan's first
+                                   // step (exactly Omega_0 in the planner's scheme (30)-(31))
 };
 
 /// Everything a simulation produced.

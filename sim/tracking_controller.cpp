@@ -71,7 +71,8 @@ bool TrackingController::design(const mjModel* m, double t_end, std::string* mes
   rr(0, 0) = 1 / (w.thrust_N * w.thrust_N);
   rr(1, 1) = 1 / (w.torque_Nm * w.torque_Nm);
 
-  for (size_t k = 0; k < ticks_; ++k) {
+  // linearisation at one tick
+  auto linearise = [&](size_t k) -> bool {
     const double t = t0_ + k * h;
     const ReferenceSample r = ref_.at(t);
     double x[kNx];
@@ -97,6 +98,24 @@ bool TrackingController::design(const mjModel* m, double t_end, std::string* mes
       *message = "tvlqr: the linearisation at t = " + std::to_string(t) + " s is not finite";
       return false;
     }
+    return true;
+  };
+  const size_t every = static_cast<size_t>(std::max(1, s_.linearise_every));
+  size_t prev = 0;
+  if (!linearise(0)) return false;
+  for (size_t k = every; prev + 1 < ticks_; k += every) {
+    const size_t knot = std::min(k, ticks_ - 1);
+    if (!linearise(knot)) return false;
+    for (size_t j = prev + 1; j < knot; ++j) {
+      const double f = double(j - prev) / double(knot - prev);
+      as[j] = (1 - f) * as[prev] + f * as[knot];
+      bs[j] = (1 - f) * bs[prev] + f * bs[knot];
+    }
+    prev = knot;
+  }
+
+  for (size_t k = 0; k < ticks_; ++k) {
+    const ReferenceSample r = ref_.at(t0_ + k * h);
     // state cost in the reference path frame: rotate (x, z) errors by gamma_ref
     const double c = std::cos(r.gamma), sn = std::sin(r.gamma);
     Eigen::Matrix2d rot;

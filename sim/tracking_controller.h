@@ -41,6 +41,8 @@ struct ControllerSettings {
   double rate_hz = 100;           // control rate; commands are held between ticks
   TrackingWeights weights;
   double fd_eps = 1e-6;           // finite-difference step of mjd_transitionFD (centred)
+  int linearise_every = 5;        // linearise every this many ticks (20 Hz at 100 Hz); A, B are linear
+                                  // in between: the plan changes over seconds, not ticks
   int terminal_iterations = 20000;  // Riccati iterations for the terminal cost (DARE at the plan's end)
 };
 
@@ -57,7 +59,7 @@ class TrackingController {
   TrackingController(const ControllerSettings& s, const PlanReference& ref, const AircraftIndices& ix,
                      const mjModel* m);
   /// Prepares the controller up to time t_end. tvlqr linearises m (with the control period as its
-  /// timestep) at every tick: the aerodynamic callback must be installed, in still air.
+  /// timestep) along the plan: the aerodynamic callback must be installed, in still air.
   /// Returns false (with a message) if the linearisation or the Riccati recursion is not finite.
   bool design(const mjModel* m, double t_end, std::string* message);
   /// Command at time t for the state in d (qpos, qvel).

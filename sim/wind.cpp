@@ -116,7 +116,8 @@ void WindField::drawSample(double airspeed, double altitude, double out[2]) {
 }
 
 void WindField::reset(double t0, double airspeed, double altitude) {
-  t_k_ = t0;
+  t0_ = t_k_ = t0;
+  k_ = 0;
   sample_k_[0] = sample_k_[1] = sample_k1_[0] = sample_k1_[1] = 0;
   if (!s_.dryden.enabled) return;
   dryden_.reset();
@@ -129,8 +130,10 @@ void WindField::reset(double t0, double airspeed, double altitude) {
 void WindField::update(double t, double airspeed, double altitude) {
   if (!s_.dryden.enabled) return;
   // sample k+1 is drawn with the state at t_k, so the turbulence never looks ahead of the aircraft
-  while (t >= t_k_ + dt_sample_) {
-    t_k_ += dt_sample_;
+  // sample times from an integer count, so they never drift (1e-9: a tick that lands on a sample)
+  while (t >= t0_ + (k_ + 1) * dt_sample_ - 1e-9 * dt_sample_) {
+    ++k_;
+    t_k_ = t0_ + k_ * dt_sample_;
     sample_k_[0] = sample_k1_[0];
     sample_k_[1] = sample_k1_[1];
     drawSample(airspeed, altitude, sample_k1_);

@@ -88,6 +88,8 @@ class WindField {
   DrydenTurbulence dryden_;
   double gust_dir_[2] = {0, 1};
   double dt_sample_ = 0.01;
+  double t0_ = 0;                           // time of sample 0
+  long k_ = 0;                              // current sample index: t_k = t0 + k dt_sample
   double t_k_ = 0;                          // time of sample k
   double sample_k_[2] = {0, 0}, sample_k1_[2] = {0, 0};  // turbulence at t_k and t_k + dt_sample
 };

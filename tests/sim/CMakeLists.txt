@@ -4,6 +4,9 @@ add_executable(sim_tests
   aircraft_loader_test.cpp
   mujoco_test_env.cpp
   paper_reference.cpp
+  physics_check_test.cpp
+  simulator_test.cpp
+  wind_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE tiltwing_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})
