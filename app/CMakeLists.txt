@@ -3,7 +3,9 @@ add_library(tiltwing_app
   cli.cpp
   commands.cpp
   cmd_plan.cpp
+  cmd_sim.cpp
   scenario.cpp
+  scenario_sim.cpp
   summary.cpp
   yaml_reader.cpp
 )

@@ -17,6 +17,8 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"plan", "plan a robust minimum-energy transition (paper's Algorithm 1)",
        "tiltwing plan SCENARIO [--out DIR]", runPlan},
+      {"sim", "replay a plan in MuJoCo under a tracking controller, with wind",
+       "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr]", runSim},
   };
   return list;
 }

@@ -21,5 +21,6 @@ const std::vector<Command>& commands();
 int runGuarded(const Command& cmd, const std::vector<std::string>& args);
 
 int runPlan(const std::vector<std::string>& args);
+int runSim(const std::vector<std::string>& args);
 
 }  // namespace tiltwing

@@ -169,6 +169,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     s->finish();
   }
   if (sc.output.dir.empty()) sc.output.dir = "out/" + sc.name;
+  parseSimSections(m, &sc);
   m.finish();
   return sc;
 }

@@ -6,6 +6,9 @@
 #include "app/yaml_reader.h"
 #include "planner/path.h"
 #include "planner/planner.h"
+#include "sim/simulator.h"
+#include "sim/tracking_controller.h"
+#include "sim/wind.h"
 
 namespace tiltwing {
 
@@ -24,7 +27,13 @@ struct Scenario {
   BoundaryConditions boundary;
   PlannerSettings planner;
   OutputSettings output;
+  SimSettings sim;                 // section `sim` (app/scenario_sim.cpp)
+  ControllerSettings controller;   // section `controller`
+  WindSettings wind;               // section `wind`
 };
+
+/// Reads the simulator's sections `sim`, `controller` and `wind` into `sc` (app/scenario_sim.cpp).
+void parseSimSections(YamlMap& root, Scenario* sc);
 
 /// Reads and validates a scenario file; throws ScenarioError naming the file, line and key.
 Scenario loadScenario(const std::string& file);

@@ -1,0 +1,158 @@
+// tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller NAME]
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/sim_stage.h"
+#include "app/summary.h"
+#include "planner/atomic_file.h"
+#include "planner/path.h"
+#include "planner/plan_csv.h"
+#include "sim/aircraft_loader.h"
+
+namespace tiltwing {
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+void requireClose(double plan_value, double scenario_value, double tol, const std::string& what,
+                  const std::string& key, const Scenario& sc, const std::string& plan_name) {
+  if (!(std::abs(plan_value - scenario_value) <= tol)) {
+    throw PlanFileError(plan_name + ": the plan does not match scenario " + sc.file + ": its " + what + " is " +
+                        num(plan_value) + " but the scenario's " + key + " is " + num(scenario_value));
+  }
+}
+
+}  // namespace
+
+void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::string& plan_name) {
+  const size_t n = plan.size();
+  const BoundaryConditions& b = sc.boundary;
+  requireClose(plan.v[0], b.v0, 0.01 + 1e-3 * b.v0, "first speed V [m/s]", "boundary.V0_mps", sc, plan_name);
+  requireClose(plan.v[n - 1], b.vf, 0.01 + 1e-3 * b.vf, "last speed V [m/s]", "boundary.Vf_mps", sc, plan_name);
+  requireClose(plan.iw[0] * kDeg, b.iw0 * kDeg, 0.1, "first tiltwing angle [deg]", "boundary.iw0_deg", sc, plan_name);
+  const double length = Path(sc.path).length();
+  requireClose(plan.s[n - 1] - plan.s[0], length, 0.5 + 1e-3 * length, "path length [m]", "path", sc, plan_name);
+}
+
+SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller) {
+  const UniqueMjModel model = loadModel(sc.aircraft);
+  const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
+  SimResult r;
+  try {
+    r = simulate(model.get(), params, plan, sc.sim, sc.wind, controller);
+  } catch (const SimInputError& e) {
+    throw ScenarioError(sc.file + ": simulator settings: " + e.what());
+  }
+  const TrackingMetrics& m = r.metrics;
+  char line[400];
+  std::snprintf(line, sizeof(line),
+                "[sim] %s, %s: %s after %.2f s simulated (%ld steps, %.0f steps/s, %.0fx real time, design %.2f s)",
+                toString(controller.type), describeWind(sc.wind).c_str(), toString(r.status), m.duration_s, m.steps,
+                m.steps_per_s, m.real_time_factor, m.design_s);
+  std::cerr << line << "\n";
+  if (r.status == SimStatus::Ok) {
+    std::snprintf(line, sizeof(line),
+                  "[sim] max alt dev %.3f m, rms path dev %.3f m, max speed err %.3f m/s, final speed err %.3f m/s, "
+                  "max alpha_e %.1f deg, saturated %.1f%%",
+                  m.max_alt_dev_m, m.rms_path_dev_m, m.max_speed_err_mps, m.final_speed_err_mps, m.max_alpha_e_deg,
+                  100 * m.saturation_fraction);
+    std::cerr << line << "\n";
+  }
+  return r;
+}
+
+nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std::string& plan_name) {
+  const TrackingMetrics& m = r.metrics;
+  nlohmann::json j;
+  j["controller"] = m.controller;
+  j["status"] = toString(r.status);
+  j["plan"] = plan_name;
+  j["wind"] = describeWind(sc.wind);
+  j["max_alt_dev_m"] = jsonNumber(m.max_alt_dev_m);
+  j["rms_alt_dev_m"] = jsonNumber(m.rms_alt_dev_m);
+  j["rms_path_dev_m"] = jsonNumber(m.rms_path_dev_m);
+  j["max_path_dev_m"] = jsonNumber(m.max_path_dev_m);
+  j["max_speed_err_mps"] = jsonNumber(m.max_speed_err_mps);
+  j["max_alpha_e_deg"] = jsonNumber(m.max_alpha_e_deg);
+  j["max_theta_deg"] = jsonNumber(m.max_theta_deg);
+  j["max_iw_err_deg"] = jsonNumber(m.max_iw_err_deg);
+  j["tube_exit_fraction"] = jsonNumber(m.tube_exit_fraction);
+  j["saturation_fraction"] = jsonNumber(m.saturation_fraction);
+  j["thrust_saturation_fraction"] = jsonNumber(m.thrust_saturation_fraction);
+  j["torque_saturation_fraction"] = jsonNumber(m.torque_saturation_fraction);
+  j["energy_J"] = jsonNumber(m.energy_J);
+  j["final_speed_err_mps"] = jsonNumber(m.final_speed_err_mps);
+  j["final_alt_dev_m"] = jsonNumber(m.final_alt_dev_m);
+  j["duration_s"] = jsonNumber(m.duration_s);
+  j["steps"] = m.steps;
+  j["steps_per_s"] = jsonNumber(m.steps_per_s);
+  j["real_time_factor"] = jsonNumber(m.real_time_factor);
+  j["design_s"] = jsonNumber(m.design_s);
+  j["control_hz"] = jsonNumber(sc.controller.rate_hz);
+  j["log_hz"] = jsonNumber(sc.sim.log_hz);
+  return j;
+}
+
+void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name) {
+  ensureOutputDir(dir);
+  nlohmann::json summary = readSummary(dir);
+  if (!summary.contains("scenario")) summary["scenario"] = sc.name;
+  if (!summary.contains("scenario_file")) summary["scenario_file"] = sc.file;
+  summary["tracking"] = trackingSummary(r, sc, plan_name);
+  const std::string csv = dir + "/sim.csv";
+  // sim.csv goes to a temporary name first; both land only if summary.json is written too
+  const std::string tmp = dir + "/.sim.csv.pending";
+  try {
+    writeSimCsv(r.log, tmp);
+  } catch (const std::exception& e) {
+    std::remove(tmp.c_str());
+    throw OutputError(csv + ": " + e.what());
+  }
+  try {
+    writeSummary(dir, summary);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  commitRename(tmp, csv);
+}
+
+int runSim(const std::vector<std::string>& args) {
+  CliArgs cli(args, {"--plan", "--out", "--controller"}, {}, 1, 1);
+  const Scenario sc = loadScenario(cli.positional()[0]);
+  const std::string out = cli.value("--out", sc.output.dir);
+  const std::string plan_name = cli.value("--plan", out + "/plan.csv");
+  ControllerSettings controller = sc.controller;
+  if (cli.has("--controller")) {
+    const std::string name = cli.value("--controller");
+    if (!parseControllerType(name, &controller.type)) {
+      throw UsageError("unknown controller '" + name + "' (expected one of: open_loop, tvlqr)");
+    }
+  }
+  const Plan plan = readPlanCsv(plan_name);
+  checkPlanMatchesScenario(plan, sc, plan_name);
+  const SimResult r = runSimStage(sc, plan, controller);
+  if (r.status != SimStatus::Ok) {
+    std::cerr << "error: " << sc.file << ": simulation failed (" << toString(r.status) << "): " << r.message
+              << "\nno output written\n";
+    return kExitSimFailed;
+  }
+  writeSimOutputs(out, r, sc, plan_name);
+  std::cerr << "[sim] wrote " << out << "/sim.csv (" << r.log.size() << " rows) and the tracking object of "
+            << out << "/summary.json\n";
+  return kExitOk;
+}
+
+}  // namespace tiltwing

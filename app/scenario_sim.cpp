@@ -1,0 +1,100 @@
+// The simulator's scenario sections. Every key is optional; the defaults are those of the settings
+// structs in sim/ (documented there and in scenarios/forward_gust.yaml):
+//
+//   sim:        {log_hz, timestep_s, extra_time_s, blend_speed_mps, max_airspeed_mps, max_deviation_m}
+//   controller: {type: open_loop | tvlqr, rate_hz, linearise_every,
+//                weights: {along_m, cross_m, speed_mps, normal_speed_mps, iw_deg, iw_rate_dps,
+//                          theta_deg, theta_rate_dps, thrust_N, torque_Nm}}
+//   wind:       a list of components, each with a `model`:
+//               - {model: constant, velocity_mps: [x, z]}
+//               - {model: one_minus_cosine, amplitude_mps, gradient_length_m, start_m, direction_deg}
+//               - {model: dryden, intensity: light | moderate | severe (or w20_mps), seed,
+//                  height_agl_m, sample_hz, min_speed_mps}
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "app/scenario.h"
+
+namespace tiltwing {
+
+namespace {
+
+void readSim(YamlMap m, SimSettings* s) {
+  s->log_hz = m.number("log_hz", s->log_hz, 0.1, 10000);
+  s->timestep_s = m.number("timestep_s", s->timestep_s, 0, 0.1);
+  s->extra_time_s = m.number("extra_time_s", s->extra_time_s, 0, 3600);
+  s->blend_speed_mps = m.number("blend_speed_mps", s->blend_speed_mps, 1e-6, 10);
+  s->max_airspeed_mps = m.number("max_airspeed_mps", s->max_airspeed_mps, 1, 1e4);
+  s->max_deviation_m = m.number("max_deviation_m", s->max_deviation_m, 1, 1e7);
+  m.finish();
+}
+
+void readWeights(YamlMap m, TrackingWeights* w) {
+  // Bryson maxima: strictly positive
+  w->along_m = m.number("along_m", w->along_m, 1e-6, 1e6);
+  w->cross_m = m.number("cross_m", w->cross_m, 1e-6, 1e6);
+  w->speed_mps = m.number("speed_mps", w->speed_mps, 1e-6, 1e6);
+  w->normal_speed_mps = m.number("normal_speed_mps", w->normal_speed_mps, 1e-6, 1e6);
+  w->iw_deg = m.number("iw_deg", w->iw_deg, 1e-6, 1e6);
+  w->iw_rate_dps = m.number("iw_rate_dps", w->iw_rate_dps, 1e-6, 1e6);
+  w->theta_deg = m.number("theta_deg", w->theta_deg, 1e-6, 1e6);
+  w->theta_rate_dps = m.number("theta_rate_dps", w->theta_rate_dps, 1e-6, 1e6);
+  w->thrust_N = m.number("thrust_N", w->thrust_N, 1e-6, 1e7);
+  w->torque_Nm = m.number("torque_Nm", w->torque_Nm, 1e-6, 1e7);
+  m.finish();
+}
+
+void readController(YamlMap m, ControllerSettings* c) {
+  const std::string type = m.string("type", toString(c->type), {"open_loop", "tvlqr"});
+  parseControllerType(type, &c->type);
+  c->rate_hz = m.number("rate_hz", c->rate_hz, 0.1, 10000);
+  c->linearise_every = static_cast<int>(m.integer("linearise_every", c->linearise_every, 1, 1000));
+  if (auto w = m.map("weights")) readWeights(*w, &c->weights);
+  m.finish();
+}
+
+void readWind(YamlMap& root, WindSettings* w) {
+  std::set<std::string> seen;
+  for (YamlMap& c : root.mapList("wind")) {
+    const std::string model = c.requireString("model", {"constant", "one_minus_cosine", "dryden"});
+    if (!seen.insert(model).second) c.fail("model", "wind model '" + model + "' given twice");
+    if (model == "constant") {
+      const auto v = c.numbers("velocity_mps", {0, 0}, 2, -100, 100);
+      w->constant_mps[0] = v[0];
+      w->constant_mps[1] = v[1];
+    } else if (model == "one_minus_cosine") {
+      GustSettings& g = w->gust;
+      g.enabled = true;
+      g.amplitude_mps = c.requireNumber("amplitude_mps", -100, 100);
+      g.gradient_length_m = c.number("gradient_length_m", g.gradient_length_m, 0.1, 1e4);
+      g.start_m = c.requireNumber("start_m", -1e6, 1e6);
+      g.direction_deg = c.number("direction_deg", g.direction_deg, -360, 360);
+    } else {
+      DrydenSettings& d = w->dryden;
+      d.enabled = true;
+      if (c.has("intensity") && c.has("w20_mps")) c.fail("w20_mps", "give either 'intensity' or 'w20_mps', not both");
+      // MIL-F-8785C: W20 = 15, 30, 45 kt
+      const std::string level = c.string("intensity", "light", {"light", "moderate", "severe"});
+      d.w20_mps = (level == "light" ? 15 : level == "moderate" ? 30 : 45) * 0.514444;
+      d.w20_mps = c.number("w20_mps", d.w20_mps, 0, 100);
+      d.seed = static_cast<uint64_t>(c.integer("seed", static_cast<long>(d.seed), 0, 9007199254740991L));
+      d.height_agl_m = c.number("height_agl_m", d.height_agl_m, 0, 1e4);
+      d.sample_hz = c.number("sample_hz", d.sample_hz, 1, 10000);
+      d.min_speed_mps = c.number("min_speed_mps", d.min_speed_mps, 0.01, 100);
+    }
+    c.finish();
+  }
+}
+
+}  // namespace
+
+void parseSimSections(YamlMap& root, Scenario* sc) {
+  if (auto s = root.map("sim")) readSim(*s, &sc->sim);
+  if (auto s = root.map("controller")) readController(*s, &sc->controller);
+  readWind(root, &sc->wind);
+  // the planner's initial tilt rate is the simulator's (the plan has no rate column)
+  sc->sim.initial_tilt_rate = sc->boundary.omega0;
+}
+
+}  // namespace tiltwing

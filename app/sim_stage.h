@@ -1,0 +1,28 @@
+// The simulation stage shared by `tiltwing sim` and `tiltwing run`.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/scenario.h"
+#include "planner/plan.h"
+#include "sim/simulator.h"
+
+namespace tiltwing {
+
+/// Throws PlanFileError (exit code 2) if `plan` does not belong to `sc`: its first or last speed
+/// differs from V0/Vf, its first tiltwing angle from iw0, or its path length from the scenario's.
+void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::string& plan_name);
+
+/// Simulates `plan` for scenario `sc` with `controller` (the scenario's, possibly overridden),
+/// printing a progress line to stderr. Bad settings throw ScenarioError; sim outcomes are in status.
+SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller);
+
+/// The `tracking` object of summary.json.
+nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std::string& plan_name);
+
+/// Writes DIR/sim.csv and adds `tracking` to DIR/summary.json: both files change, or neither.
+void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name);
+
+}  // namespace tiltwing

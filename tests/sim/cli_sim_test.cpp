@@ -1,0 +1,147 @@
+// `tiltwing sim` end to end: exit codes and messages for bad input (2) and a failed simulation (4),
+// no partial output on failure, and sim.csv plus the tracking object on success.
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "paper_reference.h"
+#include "planner/plan_csv.h"
+
+namespace tiltwing {
+namespace {
+
+const std::string kBinary = TILTWING_BINARY;
+const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
+
+struct CliRun {
+  int code;
+  std::string err;
+};
+
+CliRun tiltwing(const std::string& args) {
+  const std::string log = ::testing::TempDir() + "cli_sim_stderr.txt";
+  const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + log).c_str());
+  std::ifstream in(log);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0;
+}
+
+class CliSim : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = ::testing::TempDir() + "cli_sim_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "/out'").c_str());
+    // a 5 s hover-trim plan at 0.5 m/s along a 2.5 m level path
+    plan_ = ref::trimPlan(0.5, 5, 0.1);
+    writePlanCsv(plan_, dir_ + "/plan.csv");
+  }
+  // a scenario matching the trim plan, with extra YAML appended
+  std::string scenario(const std::string& extra = "", double vf = 0.5, double length = 2.5) {
+    char buf[600];
+    std::snprintf(buf, sizeof(buf),
+                  "name: trim\naircraft: %s\npath:\n  type: level\n  length_m: %g\n"
+                  "boundary:\n  V0_mps: 0.5\n  Vf_mps: %g\n  iw0_deg: %.9f\n",
+                  kModel.c_str(), length, vf, plan_.iw[0] * 180 / M_PI);
+    const std::string path = dir_ + "/scenario.yaml";
+    std::ofstream(path) << buf << extra;
+    return path;
+  }
+  std::string args(const std::string& sc, const std::string& more = "") {
+    return "sim '" + sc + "' --plan '" + dir_ + "/plan.csv' --out '" + dir_ + "/out' " + more;
+  }
+  std::string dir_;
+  Plan plan_;
+};
+
+TEST_F(CliSim, SuccessWritesSimCsvAndTracking) {
+  std::ofstream(dir_ + "/out/summary.json") << R"({"planner": {"status": "solved"}})";
+  const CliRun r = tiltwing(args(scenario()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(exists(dir_ + "/out/sim.csv"));
+  std::ifstream in(dir_ + "/out/summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["planner"]["status"], "solved");  // the plan stage's object is kept
+  const auto& t = j["tracking"];
+  for (const char* key : {"controller", "max_alt_dev_m", "rms_path_dev_m", "max_speed_err_mps", "max_alpha_e_deg",
+                          "tube_exit_fraction", "saturation_fraction", "energy_J", "final_speed_err_mps",
+                          "steps_per_s"}) {
+    EXPECT_TRUE(t.contains(key)) << key;
+  }
+  EXPECT_EQ(t["controller"], "tvlqr");
+  EXPECT_LT(t["max_alt_dev_m"].get<double>(), 1e-3);
+  EXPECT_GT(t["steps_per_s"].get<double>(), 1000);
+}
+
+TEST_F(CliSim, ControllerOptionOverridesTheScenario) {
+  const CliRun r = tiltwing(args(scenario("controller:\n  type: tvlqr\n"), "--controller open_loop"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(dir_ + "/out/summary.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["tracking"]["controller"], "open_loop");
+}
+
+TEST_F(CliSim, MissingPlanIsBadInput) {
+  const CliRun r = tiltwing("sim '" + scenario() + "' --plan '" + dir_ + "/none.csv' --out '" + dir_ + "/out'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("none.csv: cannot open plan file"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+}
+
+TEST_F(CliSim, PlanForAnotherScenarioIsBadInput) {
+  CliRun r = tiltwing(args(scenario("", 40)));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("does not match scenario"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("boundary.Vf_mps is 40"), std::string::npos) << r.err;
+  r = tiltwing(args(scenario("", 0.5, 500)));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("path length"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+}
+
+TEST_F(CliSim, UnknownControllerIsBadInput) {
+  CliRun r = tiltwing(args(scenario(), "--controller pid"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown controller 'pid'"), std::string::npos) << r.err;
+  r = tiltwing(args(scenario("controller:\n  type: mpc\n")));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("scenario.yaml:11: key 'controller.type': unknown value 'mpc'"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+}
+
+TEST_F(CliSim, UnknownWindModelIsBadInput) {
+  const CliRun r = tiltwing(args(scenario("wind:\n  - model: hurricane\n")));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("key 'wind[0].model': unknown value 'hurricane'"), std::string::npos) << r.err;
+}
+
+TEST_F(CliSim, UnknownSimKeyIsBadInput) {
+  const CliRun r = tiltwing(args(scenario("sim:\n  log_rate: 50\n")));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown key 'sim.log_rate'"), std::string::npos) << r.err;
+}
+
+TEST_F(CliSim, FailedSimulationIsExitFourWithoutOutput) {
+  // no thrust: the aircraft falls 10 m away from the plan and the divergence guard stops the run
+  for (double& t : plan_.thrust) t = 0;
+  writePlanCsv(plan_, dir_ + "/plan.csv");
+  const CliRun r = tiltwing(args(scenario("sim:\n  max_deviation_m: 1\n")));
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("simulation failed (diverged)"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+  EXPECT_FALSE(exists(dir_ + "/out/summary.json"));
+}
+
+}  // namespace
+}  // namespace tiltwing
