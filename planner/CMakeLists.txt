@@ -4,6 +4,10 @@ add_library(tiltwing_planner
   atomic_file.cpp
   path.cpp
   plan_csv.cpp
+  speed_profile.cpp
+  speed_profile_cuts.cpp
+  speed_profile_lp.cpp
+  speed_profile_nlp.cpp
 )
 target_include_directories(tiltwing_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_planner PUBLIC Eigen3::Eigen

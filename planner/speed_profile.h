@@ -39,7 +39,7 @@ struct SpeedProfileResult {
   double objective = 0;         // sum tau_k delta_k / P_bar + w_t * time
   double energy_term = 0;       // sum tau_k delta_k / P_bar [s]
   double time = 0;              // sum delta_k / sqrt(E_k) [s]
-  int iterations = 0;
+  int iterations = 0;           // solver iterations (cutting_plane: LP rounds)
   std::string solver;           // name of the backend used
   std::string message;          // diagnosis when not solved
 };
@@ -49,11 +49,13 @@ double energyCoefficient(const AircraftParams& p, double gamma_rate, double drag
 /// d_k = m g (sin gamma*_k + lambda cos gamma*_k), the gravity term of (17).
 double gravityTerm(const AircraftParams& p, double gamma);
 
-/// Solves P1 with the backend chosen in `settings`.
+/// Solves P1 with the backend chosen in `settings`; the outcome is r.status, never an exception.
+/// Throws std::invalid_argument only for malformed input (sizes, NaN/Inf, non-positive steps).
 SpeedProfileResult solveSpeedProfile(const AircraftParams& p, const SpeedProfileProblem& prob,
                                      const SpeedProfileSettings& settings);
 
 /// Checks the data for obvious infeasibility (e.g. V0 above V_bar); empty string if none found.
+/// Also runs an exact O(N) reachability test, so a non-empty answer names the binding limit and step k.
 std::string speedProfilePrecheck(const AircraftParams& p, const SpeedProfileProblem& prob,
                                  const SpeedProfileSettings& settings);
 
