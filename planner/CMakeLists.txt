@@ -2,12 +2,19 @@
 add_library(tiltwing_planner
   aerodynamics.cpp
   atomic_file.cpp
+  dc_decomposition.cpp
+  initial_guess.cpp
   path.cpp
+  path_mesh.cpp
   plan_csv.cpp
+  planner.cpp
+  polynomial.cpp
   speed_profile.cpp
   speed_profile_cuts.cpp
   speed_profile_lp.cpp
   speed_profile_nlp.cpp
+  transition_dynamics.cpp
+  tube_program.cpp
 )
 target_include_directories(tiltwing_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_planner PUBLIC Eigen3::Eigen

@@ -12,13 +12,15 @@ namespace tiltwing {
 
 /// Trim angles of attack f_k(alpha) = m g cos gamma*_k + m E_k gamma*'_k, solved with NLopt LD_SLSQP.
 struct TrimResult {
-  std::vector<double> alpha;  // (N) trim alpha per step [rad]
-  bool ok = true;
-  int fail_step = -1;         // first step without a trim, if any
-  std::string message;
+  std::vector<double> alpha;  // (N) trim alpha per step [rad]; the closest bound where no trim exists
+  int untrimmed = 0;          // steps without a trim within their alpha bounds
+  int first_untrimmed = -1, last_untrimmed = -1;
+  double worst_deficit = 0;   // largest |f - target| at the clamped alpha [N]
+  std::string message;        // summary of the untrimmed stretch, empty if every step trims
 };
 
 /// Solves the trim of every step within [alpha_lo_k, alpha_hi_k]; `f(k, alpha)` is the normal force.
+/// Where no root exists, alpha is the bound closest to trim and the step is counted as untrimmed.
 TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
                       const std::vector<double>& alpha_lo, const std::vector<double>& alpha_hi, double alpha_start);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,6 +49,7 @@ struct LoopSettings {
   double eps_outer = 1 * M_PI / 180;    // epsilon of the outer test max|gamma* - gamma| [rad]
   double eps_tube = 1e-4 * M_PI / 180;  // inner loop stops when the tube width is below this [rad]
   bool fix_initial_trim = true;    // fix tau_0, tau_1 in P1 to the trim at alpha_0 (NOTES.md)
+  bool update_energy = false;      // update E with (39) between P2 iterations (paper); off: keep P1s E (see docs)
   double lqr_q_iw = 1.0;           // initial-guess tilt tracker: weight on (i_w error / 1 deg)^2
   double lqr_q_rate = 1.0;         //   and on (tilt-rate error / 1 deg/s)^2, against (M / M_bar)^2
 };

@@ -18,6 +18,7 @@ struct TubeSettings {
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // IPOPT iterations per solve
   double tol = 1e-9;                     // IPOPT tolerance (scaled problem)
+  bool warm_start = true;                // start each inner P2 iteration from the previous primal-dual point
   bool has_iw_final = false;             // impose i_w(s_f) = iw_final
   double iw_final = 0;                   // [rad]
   int print_level = 0;                   // IPOPT's own output (0: silent)
@@ -31,8 +32,16 @@ struct TubeProblem {
   std::vector<double> gamma_ref;      // (N) gamma*_k [rad]
   std::vector<double> alpha_lo, alpha_hi;  // (N) per-step alpha bounds [rad]
   std::vector<Quadratic> g, h;        // (N) quadratic refits of the DC pair around alpha°_k
-  std::vector<double> gamma_guess;    // (N) gamma°_k for the linearised gravity of (37) [rad]
+  std::vector<double> gamma_guess;    // (N+1) gamma°_k: linearised gravity of (37), and the start [rad]
+  std::vector<double> iw_guess, zeta_guess;  // (N+1) the guess's tilt state, IPOPT's starting point
+  std::vector<double> torque_guess;   // (N) the guess's torque [N m]
   double iw0 = 0, zeta0 = 0, gamma0 = 0;   // initial state
+};
+
+/// IPOPT's primal-dual point, carried from one P2 iteration to the next (same mesh) as a warm start.
+struct TubeWarmStart {
+  std::vector<double> x, z_lower, z_upper, lambda;
+  bool valid() const { return !x.empty(); }
 };
 
 /// Solution of one P2-double-dagger solve.
@@ -46,8 +55,9 @@ struct TubeSolution {
   std::string message;                     // diagnosis when not solved: binding constraint and step
 };
 
-/// Solves P2-double-dagger.
-TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s);
+/// Solves P2-double-dagger; `warm` (optional) is used as a starting point if valid and refreshed on return.
+TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s,
+                              TubeWarmStart* warm = nullptr);
 
 /// Tight tube for given inputs: (36)-(37) propagated with equality from gamma_0 (NOTES.md, reporting).
 void tightTube(const AircraftParams& p, const TubeProblem& prob, const std::vector<double>& iw,

@@ -1,9 +1,16 @@
 add_executable(planner_tests
   aerodynamics_test.cpp
+  dc_decomposition_test.cpp
   path_test.cpp
+  tube_program_test.cpp
   speed_profile_test.cpp
 )
 # IPOPT headers: speed_profile_test checks the TNLP callbacks directly
 target_link_libraries(planner_tests PRIVATE tiltwing_planner tiltwing_sim GTest::gtest_main PkgConfig::IPOPT)
+# CSDP: the independent SDP solver that checks the closed-form DC split (tests only)
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
+find_library(CSDP_LIBRARY sdp REQUIRED)
+target_include_directories(planner_tests PRIVATE ${CSDP_INCLUDE_DIR})
+target_link_libraries(planner_tests PRIVATE ${CSDP_LIBRARY})
 target_compile_definitions(planner_tests PRIVATE ${TILTWING_TEST_DEFS})
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
