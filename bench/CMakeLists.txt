@@ -4,3 +4,8 @@
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE tiltwing_render benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# sim: steps per second of the full model with aerodynamics and controller beside bare stepping
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE tiltwing_sim)
+target_compile_definitions(sim_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

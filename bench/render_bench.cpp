@@ -40,7 +40,7 @@ void BM_BareRenderRead(benchmark::State& state) {
   std::vector<std::uint8_t> rgb(static_cast<size_t>(g->settings.width) * g->settings.height * 3);
   fc.buildScene(fc.frameCount() / 3);
   for (auto _ : state) {
-    fc.renderer().render();
+    fc.renderer().render(fc.sceneViewport());
     fc.renderer().readPixelsBottomUp(rgb.data());
     benchmark::DoNotOptimize(rgb.data());
   }

@@ -53,7 +53,7 @@ void CameraRig::aim(double x, double alt, mjvCamera* cam) {
       lookat_[0] = x;
       lookat_[1] = 0;
       cam->azimuth = 90;  // looking along +y: x to the right, z up
-      cam->elevation = -4;
+      cam->elevation = 0;  // level: altitude lines behind the aircraft line up with it
       break;
     }
     case CameraView::Chase:
@@ -88,6 +88,9 @@ ViewWindow CameraRig::window(int height_px) const {
   w.screen_z_lo = lookat_[2] - half_h;
   w.screen_z_hi = lookat_[2] + half_h;
   w.m_per_px = 2 * half_h / std::max(1, height_px);
+  w.distance = distance_;
+  w.centre_x = lookat_[0];
+  w.centre_z = lookat_[2];
   return w;
 }
 

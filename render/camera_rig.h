@@ -30,6 +30,8 @@ struct ViewWindow {
   double screen_x_lo = 0, screen_x_hi = 0;  // left and right edges of the frame at the aircraft's depth
   double screen_z_lo = 0, screen_z_hi = 0;  // bottom and top edges of the frame at the aircraft's depth
   double m_per_px = 0.03;               // size of a pixel at the aircraft's depth
+  double distance = 26;                 // camera to aircraft-depth plane [m]
+  double centre_x = 0, centre_z = 0;    // the camera's target
 };
 
 /// Aims an mjvCamera each frame. The side view moves vertically only when the aircraft leaves a

@@ -56,7 +56,8 @@ void FlightScenery::addPolyline(SceneRenderer& r, const std::vector<double>& x, 
     if (!last && dx * dx + dz * dz < step * step) continue;
     mjvGeom* g = r.addGeom();
     if (!g) return;
-    mjv_makeConnector(g, mjGEOM_LINE, width_px, x[prev], 0, z[prev], x[i], 0, z[i]);
+    // slightly towards the camera (-y) so the translucent tube fill does not veil the line
+    mjv_makeConnector(g, mjGEOM_LINE, width_px, x[prev], -0.1, z[prev], x[i], -0.1, z[i]);
     setColor(g, rgba, 1);
     prev = i;
     if (x[i] > x_hi) break;
@@ -76,36 +77,44 @@ void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewW
   static const float kPost[4] = {0.95f, 0.95f, 0.95f, 1};
 
   if (s_.markers) {
-    // distance posts and altitude lines on a plane 14 m behind the flight line; labels sit on
-    // short ticks at the left (altitudes) and in the lower third (distances) of the frame
-    const double y = 14;
-    const double sp = std::max(s_.marker_spacing_m * std::ceil(40 * m_per_px / s_.marker_spacing_m),
-                               s_.marker_spacing_m);
+    // distance posts and altitude lines on a plane just behind the wing tips (little parallax
+    // against the aircraft, whose altitude they measure); labels sit on
+    // short ticks near the left (altitudes) and the bottom (distances) of the frame
+    const double y = 5;
+    // the marker plane is further than the aircraft: the frame spans more metres there
+    const double k = view.distance > 0 ? (view.distance + y) / view.distance : 1;
+    const double sx_lo = view.centre_x + k * (view.screen_x_lo - view.centre_x);
+    const double sx_hi = view.centre_x + k * (view.screen_x_hi - view.centre_x);
+    const double sz_lo = view.centre_z + k * (view.screen_z_lo - view.centre_z);
+    const double sz_hi = view.centre_z + k * (view.screen_z_hi - view.centre_z);
+    const double px = k * m_per_px;  // a pixel on the marker plane [m]
+    const double sp = std::max(s_.marker_spacing_m * std::ceil(60 * px / s_.marker_spacing_m), s_.marker_spacing_m);
     const double zb = z_min_ - 30, zt = z_max_ + 15;
-    const double z_label = view.screen_z_lo + 0.34 * (view.screen_z_hi - view.screen_z_lo);
-    for (double xm = std::ceil(x_lo / sp) * sp; xm <= x_hi; xm += sp) {
+    const double z_label = sz_lo + 0.04 * (sz_hi - sz_lo);
+    for (double xm = std::ceil(std::min(x_lo, sx_lo) / sp) * sp; xm <= std::max(x_hi, sx_hi); xm += sp) {
       mjvGeom* g = r.addGeom();
       if (!g) break;
       mjv_makeConnector(g, mjGEOM_LINE, 2, xm, y, zb, xm, y, zt);
       setColor(g, kMarker, 1);
       mjvGeom* l = r.addGeom();
       if (!l) break;
-      mjv_makeConnector(l, mjGEOM_LINE, 3, xm, y, z_label, xm, y, z_label + 10 * m_per_px);
+      mjv_makeConnector(l, mjGEOM_LINE, 3, xm, y, z_label, xm, y, z_label + 10 * px);
       setColor(l, kPost, 1);
       std::snprintf(l->label, sizeof(l->label), "x %.0f m", xm);
     }
-    const double asp = std::max(s_.altitude_spacing_m * std::ceil(30 * m_per_px / s_.altitude_spacing_m),
+    const double asp = std::max(s_.altitude_spacing_m * std::ceil(40 * px / s_.altitude_spacing_m),
                                 s_.altitude_spacing_m);
-    const double xl = view.screen_x_lo + 0.2 * (view.screen_x_hi - view.screen_x_lo);
+    const double xl = sx_lo + 0.2 * (sx_hi - sx_lo);
     for (double z = std::ceil((z_min_ - 25) / asp) * asp; z <= zt; z += asp) {
       mjvGeom* g = r.addGeom();
       if (!g) break;
-      mjv_makeConnector(g, mjGEOM_LINE, 1, x_lo, y, z, x_hi, y, z);
+      mjv_makeConnector(g, mjGEOM_LINE, 1, std::min(x_lo, sx_lo), y, z, std::max(x_hi, sx_hi), y, z);
       setColor(g, kMarker, 1);
-      // a connector's label sits at its centre: label a short tick instead
+      // a connector's label sits at its centre: label a short tick instead, if it is on screen
+      if (z < sz_lo + 0.12 * (sz_hi - sz_lo) || z > sz_hi - 0.03 * (sz_hi - sz_lo)) continue;
       mjvGeom* l = r.addGeom();
       if (!l) break;
-      mjv_makeConnector(l, mjGEOM_LINE, 3, xl, y, z, xl + 10 * m_per_px, y, z);
+      mjv_makeConnector(l, mjGEOM_LINE, 3, xl, y, z, xl + 10 * px, y, z);
       setColor(l, kPost, 1);
       std::snprintf(l->label, sizeof(l->label), "alt %+.0f m", z);
     }
@@ -132,7 +141,7 @@ void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewW
       // box x along the segment, z across it, thin in y
       const double c = dx / len, s = dz / len;
       const mjtNum size[3] = {0.5 * len, 0.02, h};
-      const mjtNum pos[3] = {cx, 0, cz};
+      const mjtNum pos[3] = {cx, 0.1, cz};
       const mjtNum mat[9] = {c, 0, -s, 0, 1, 0, s, 0, c};
       mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, kFill);
       g->category = mjCAT_DECOR;
@@ -157,11 +166,13 @@ void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewW
       for (int i = 0; i < 3; ++i) o[i] = d->xpos[3 * wing + i], a[i] = d->xmat[9 * wing + 3 * i];
     }
     const double len = s_.thrust_m_per_kN * thrust / 1000;
+    // start just beyond the propeller hubs, so neither wing nor nacelles hide a short arrow
+    for (int i = 0; i < 3; ++i) o[i] += 1.35 * a[i];
     mjvGeom* g = r.addGeom();
     if (g) {
       // in front of the wing (toward the camera at -y) so the fuselage does not hide it
       const double w = std::max(0.12, 3 * m_per_px);
-      const double y = -0.95;  // just outside the fuselage (radius 0.62) on the camera side
+      const double y = -0.95;  // on the camera side of the fuselage (radius 0.62)
       // MuJoCo 2.2.2 draws an arrow half as long as its connector (shaft size/3, head size/6)
       const double c = 2 * len;
       mjv_makeConnector(g, mjGEOM_ARROW, w, o[0], o[1] + y, o[2], o[0] + a[0] * c, o[1] + y + a[1] * c,

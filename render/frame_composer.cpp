@@ -53,10 +53,18 @@ FrameComposer::FrameComposer(const GlContext& gl, const mjModel* model, const Pl
   double video_s = (t1_ - t0_) / speed_;
   if (s_.max_duration_s > 0) video_s = std::min(video_s, s_.max_duration_s);
   frames_ = static_cast<int>(std::floor(video_s * s_.fps + 1e-9)) + 1;
+  // the charts get their own opaque band: the 3D scene is not rendered behind them, which
+  // saves a quarter of the (multisampled, software) fill work per frame
+  scene_vp_ = renderer_.viewport();
+  if (s_.strip_charts) {
+    charts_ = std::make_unique<StripCharts>(plan, log);
+    const int band = StripCharts::height(renderer_.viewport());
+    scene_vp_.bottom += band;
+    scene_vp_.height -= band;
+  }
   const double fovy = renderer_.model()->vis.global.fovy;
   rig_ = std::make_unique<CameraRig>(parseCameraView(s_.camera), extentOf(plan, log),
-                                     static_cast<double>(s_.width) / s_.height, fovy);
-  if (s_.strip_charts) charts_ = std::make_unique<StripCharts>(plan, log);
+                                     static_cast<double>(scene_vp_.width) / scene_vp_.height, fovy);
 }
 
 double FrameComposer::flightTime(int k) const { return std::min(t1_, t0_ + k * speed_ / s_.fps); }
@@ -70,18 +78,22 @@ void FrameComposer::buildScene(int k) {
   if (k != last_frame_) props_.advance(now_.thrust, k > last_frame_ ? (k - last_frame_) / double(s_.fps) : 0);
   last_frame_ = k;
   props_.apply(renderer_.data(), &renderer_.scene());
-  scenery_.addTo(renderer_, t, now_.thrust, rig_->window(s_.height));
+  scenery_.addTo(renderer_, t, now_.thrust, rig_->window(scene_vp_.height));
 }
 
 void FrameComposer::render() {
-  renderer_.render();
+  renderer_.render(scene_vp_);
+  if (charts_) {
+    const mjrRect band = {0, 0, s_.width, scene_vp_.bottom};
+    mjr_rectangle(band, 0.07f, 0.08f, 0.11f, 1);
+    charts_->draw(band, now_.t, &renderer_.context());
+  }
   if (s_.overlay) drawOverlay(now_);
-  if (charts_) charts_->draw(renderer_.viewport(), now_.t, &renderer_.context());
 }
 
 void FrameComposer::drawOverlay(const FlightSample& s) {
   const mjrContext* con = &renderer_.context();
-  const mjrRect vp = renderer_.viewport();
+  const mjrRect vp = scene_vp_;
   char values[512];
   std::snprintf(values, sizeof(values),
                 "%.2f s\n%.1f m/s\n%+.2f m\n%.1f deg\n%+.1f deg\n%+.1f deg\n%.0f N\n%+.1f N m\n%s\n%gx%s",
@@ -109,8 +121,8 @@ void FrameComposer::drawOverlay(const FlightSample& s) {
     lw = std::max(lw, w);
   }
   const int sw = lh / 2 + 4;  // swatch width
-  const int x0 = vp.width - lw - sw - 24;
-  int y = vp.height - 8 - lh;
+  const int x0 = vp.left + vp.width - lw - sw - 24;
+  int y = vp.bottom + vp.height - 8 - lh;
   // title, big, above the legend
   mjr_overlay(mjFONT_BIG, mjGRID_TOPRIGHT, vp, s_.title.c_str(), nullptr, con);
   y -= con->charHeightBig + 10;

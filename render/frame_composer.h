@@ -38,6 +38,8 @@ class FrameComposer {
   /// Reads the frame as RGB24 in OpenGL's bottom-up row order.
   void readBottomUp(std::uint8_t* rgb) { renderer_.readPixelsBottomUp(rgb); }
   SceneRenderer& renderer() { return renderer_; }
+  /// Where the 3D scene goes: the whole frame, or above the strip charts' band.
+  mjrRect sceneViewport() const { return scene_vp_; }
 
  private:
   void drawOverlay(const FlightSample& s);
@@ -52,6 +54,7 @@ class FrameComposer {
   double speed_ = 1, t0_ = 0, t1_ = 0;
   int frames_ = 0, last_frame_ = -1;
   size_t hint_ = 0;
+  mjrRect scene_vp_ = {0, 0, 0, 0};
   FlightSample now_;
 };
 

@@ -95,6 +95,8 @@ mjvGeom* SceneRenderer::addGeom() {
 
 void SceneRenderer::render() { mjr_render(viewport(), &scn_, &con_); }
 
+void SceneRenderer::render(const mjrRect& vp) { mjr_render(vp, &scn_, &con_); }
+
 void SceneRenderer::readPixelsBottomUp(std::uint8_t* rgb) { mjr_readPixels(rgb, nullptr, viewport(), &con_); }
 
 void SceneRenderer::readPixels(std::uint8_t* rgb) {

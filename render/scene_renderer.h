@@ -50,6 +50,8 @@ class SceneRenderer {
   mjvGeom* addGeom();
   /// Renders the scene to the whole framebuffer.
   void render();
+  /// Renders the scene into part of the framebuffer (pixels, origin bottom left).
+  void render(const mjrRect& viewport);
   /// Reads the framebuffer as RGB24, rows top-down (flipped from OpenGL's bottom-up order).
   void readPixels(std::uint8_t* rgb);
   /// Reads the framebuffer as RGB24 in OpenGL's bottom-up row order (no flip, for encoders that flip).

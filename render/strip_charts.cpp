@@ -76,8 +76,9 @@ StripCharts::StripCharts(const Plan& plan, const FlightLog& log) {
     fig->gridwidth = 1;
     const float grid[3] = {0.35f, 0.35f, 0.4f};
     std::memcpy(fig->gridrgb, grid, sizeof(grid));
-    const float bg[4] = {0.05f, 0.06f, 0.09f, 0.55f};
-    const float pane[4] = {0.1f, 0.11f, 0.15f, 0.5f};
+    // opaque: the charts sit on their own band below the scene
+    const float bg[4] = {0.07f, 0.08f, 0.11f, 1};
+    const float pane[4] = {0.11f, 0.12f, 0.16f, 1};
     std::memcpy(fig->figurergba, bg, sizeof(bg));
     std::memcpy(fig->panergba, pane, sizeof(pane));
     const float legend[4] = {0, 0, 0, 0.5f};
@@ -112,11 +113,12 @@ StripCharts::StripCharts(const Plan& plan, const FlightLog& log) {
 
 StripCharts::~StripCharts() = default;
 
-int StripCharts::height(const mjrRect& frame) { return frame.height * 27 / 100; }
+int StripCharts::height(const mjrRect& frame) { return frame.height * 26 / 100; }
 
-void StripCharts::draw(const mjrRect& frame, double t, const mjrContext* con) {
-  const int h = height(frame);
-  const int gap = std::max(4, frame.width / 160);
+void StripCharts::draw(const mjrRect& band, double t, const mjrContext* con) {
+  const int h = band.height;
+  const int gap = std::max(4, band.width / 160);
+  const mjrRect& frame = band;
   const int w = (frame.width - 4 * gap) / 3;
   for (size_t c = 0; c < figs_.size(); ++c) {
     mjvFigure* f = figs_[c].get();
@@ -136,7 +138,7 @@ void StripCharts::draw(const mjrRect& frame, double t, const mjrContext* con) {
     }
     f->linepnt[0] = pts;
     f->selection = static_cast<float>(t);
-    const mjrRect vp = {frame.left + gap + static_cast<int>(c) * (w + gap), frame.bottom + gap, w, h - gap};
+    const mjrRect vp = {frame.left + gap + static_cast<int>(c) * (w + gap), frame.bottom + gap, w, h - 2 * gap};
     mjr_figure(vp, f, con);
   }
 }

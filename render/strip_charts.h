@@ -20,9 +20,9 @@ class StripCharts {
   StripCharts(const StripCharts&) = delete;
   StripCharts& operator=(const StripCharts&) = delete;
 
-  /// Draws the charts along the bottom of `frame` for flight time t [s].
-  void draw(const mjrRect& frame, double t, const mjrContext* con);
-  /// Height the charts take at the bottom of a frame [px].
+  /// Draws the charts side by side in `band` for flight time t [s].
+  void draw(const mjrRect& band, double t, const mjrContext* con);
+  /// Height of the charts' band at the bottom of a frame [px].
   static int height(const mjrRect& frame);
 
  private:
