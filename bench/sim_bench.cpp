@@ -1,7 +1,7 @@
 // Simulator throughput in one run: the model stepped bare, with the aerodynamic callback, with wind,
 // and the full simulate() (tvlqr at 100 Hz, gust + Dryden, 100 Hz log). Prints steps per second, the
 // cost of aerodynamics and control relative to bare stepping, and the real-time factor.
-//   sim_bench [seconds_per_case]
+//   sim_bench [seconds_per_case]   (default 3)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -67,7 +67,7 @@ double stepRate(const mjModel* m, mjData* d, const tw::AircraftIndices& ix, doub
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 2.0;
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
   const std::string path = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
   tw::MujocoMessageGuard messages;
   const tw::UniqueMjModel m = tw::loadModel(path);
@@ -84,29 +84,9 @@ int main(int argc, char** argv) {
   ws.dryden.enabled = true;
   ws.dryden.w20_mps = 15.4;
 
-  // best of three for each stepping case
-  double bare = 0, aero = 0, windy = 0;
-  for (int rep = 0; rep < 3; ++rep) {
-    bare = std::max(bare, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / 3, nullptr));
-    tw::AeroContext ctx;
-    ctx.params = p;
-    ctx.ids = ix;
-    {
-      tw::AeroCallbackGuard guard(&ctx);
-      aero = std::max(aero, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / 3, nullptr));
-    }
-    tw::WindField wind(ws);
-    wind.reset(0, v, 0);
-    ctx.wind = &wind;
-    {
-      tw::AeroCallbackGuard guard(&ctx);
-      windy = std::max(windy, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / 3, &wind));
-    }
-  }
-
-  // full simulate(): a 60 s level-trim plan, tvlqr, gust + Dryden, log at 100 Hz
+  // a 20 s level-trim plan for the full simulate(): tvlqr, gust + Dryden, log at 100 Hz
   tw::Plan plan;
-  const int rows = 600;
+  const int rows = 200;
   plan.resize(rows + 1);
   for (int k = 0; k <= rows; ++k) {
     plan.t[k] = 0.1 * k;
@@ -119,9 +99,27 @@ int main(int argc, char** argv) {
   }
   tw::SimSettings s;
   s.initial_tilt_rate = 0;
-  double full = 0, rtf = 0, design = 0;
+
+  // the machine may be shared: interleave short rounds of every case and keep each case's best
+  const int rounds = 15;
+  double bare = 0, aero = 0, windy = 0, full = 0, rtf = 0, design = 0;
   long steps = 0;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < rounds; ++rep) {
+    bare = std::max(bare, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / rounds, nullptr));
+    tw::AeroContext ctx;
+    ctx.params = p;
+    ctx.ids = ix;
+    {
+      tw::AeroCallbackGuard guard(&ctx);
+      aero = std::max(aero, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / rounds, nullptr));
+    }
+    tw::WindField wind(ws);
+    wind.reset(0, v, 0);
+    ctx.wind = &wind;
+    {
+      tw::AeroCallbackGuard guard(&ctx);
+      windy = std::max(windy, stepRate(m.get(), d.get(), ix, v, thrust, alpha, seconds / rounds, &wind));
+    }
     const tw::SimResult r = tw::simulate(m.get(), p, plan, s, ws, tw::ControllerSettings{});
     if (r.status != tw::SimStatus::Ok) {
       std::fprintf(stderr, "sim_bench: simulation failed: %s\n", r.message.c_str());
@@ -140,7 +138,8 @@ int main(int argc, char** argv) {
   }
 
   const double dt = m->opt.timestep;
-  std::printf("tiltwing sim bench: models/vahana.xml, RK4, dt = %g s, level flight at %g m/s (best of 3)\n", dt, v);
+  std::printf("tiltwing sim bench: models/vahana.xml, RK4, dt = %g s, level flight at %g m/s (best of %d interleaved rounds)\n", dt, v,
+              rounds);
   std::printf("  %-52s %10.0f steps/s  %7.0fx real time\n", "bare mj_step (no callback)", bare, bare * dt);
   std::printf("  %-52s %10.0f steps/s  %7.0fx real time  cost %+5.1f%%\n", "+ aerodynamics (mjcb_passive, mj_applyFT)",
               aero, aero * dt, 100 * (bare / aero - 1));
@@ -148,7 +147,7 @@ int main(int argc, char** argv) {
               windy * dt, 100 * (bare / windy - 1));
   std::printf("  %-52s %10.0f steps/s  %7.0fx real time  cost %+5.1f%%\n",
               "full simulate(): tvlqr 100 Hz, wind, 100 Hz log", full, rtf, 100 * (bare / full - 1));
-  std::printf("  (full run: %ld steps for 60 s simulated; tvlqr design %.3f s, not in the rate)\n", steps, design);
+  std::printf("  (full run: %ld steps for 20 s simulated; tvlqr design %.3f s, not in the rate)\n", steps, design);
   std::printf("  aerodynamics + control cost %.1f%% of bare stepping (target <= 25%%); real-time factor %.0f\n",
               100 * (bare / full - 1), rtf);
   return 0;

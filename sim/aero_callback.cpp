@@ -31,12 +31,12 @@ AeroState evaluateAero(const mjModel* m, const mjData* d, const AeroContext& ctx
   const double v_air[2] = {vel[3] - wind_out[0], vel[5] - wind_out[1]};
   // propeller axis = z axis of thrust_site (third column of its rotation matrix)
   const mjtNum* r = d->site_xmat + 9 * ix.site_thrust;
-  const double chord = std::atan2(r[8], r[2]);
+  const double axis[2] = {r[2], r[8]};
   double t = d->ctrl[ix.act_thrust];
   if (m->actuator_ctrllimited[ix.act_thrust]) {
     t = std::clamp(t, m->actuator_ctrlrange[2 * ix.act_thrust], m->actuator_ctrlrange[2 * ix.act_thrust + 1]);
   }
-  return aeroForces(ctx.params, v_air, chord, t, ctx.blend_speed);
+  return aeroForcesAxis(ctx.params, v_air, axis, t, ctx.blend_speed);
 }
 
 AeroCallbackGuard::AeroCallbackGuard(const AeroContext* ctx) : prev_cb_(mjcb_passive), prev_ctx_(g_ctx) {

@@ -31,6 +31,11 @@ AeroState liftDragWorld(const AircraftParams& p, double v, double gamma, double 
 AeroState aeroForces(const AircraftParams& p, const double v_air[2], double chord_angle, double thrust,
                      double blend_speed);
 
+/// aeroForces with the propeller axis given as the unit vector axis[2] = (cos, sin) of chord_angle;
+/// the callback's form, which avoids recomputing trigonometric functions.
+AeroState aeroForcesAxis(const AircraftParams& p, const double v_air[2], const double axis[2], double thrust,
+                         double blend_speed);
+
 /// Angle wrapped to (-pi, pi].
 double wrapAngle(double a);
 

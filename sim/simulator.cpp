@@ -129,7 +129,10 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
         sat_any += cmd.thrust_saturated || cmd.torque_saturated;
       }
       if (i % steps_per_log == 0 || i == n_steps) {
-        mj_forward(m.get(), d.get());  // derived quantities at t (mj_step leaves those of its last stage)
+        // positions and velocities at t (mj_step leaves those of its last RK4 stage); no dynamics needed
+        mj_kinematics(m.get(), d.get());
+        mj_comPos(m.get(), d.get());
+        mj_comVel(m.get(), d.get());
         double w[2];
         const AeroState a = evaluateAero(m.get(), d.get(), ctx, w);
         const ReferenceSample r = ref.at(t);
@@ -177,16 +180,19 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
         res.message = "the state is not finite at " + at(t + dt);
         break;
       }
-      const ReferenceSample r = ref.at(t + dt);
-      const double dev = std::hypot(d->qpos[ix.qpos_x] - r.x, d->qpos[ix.qpos_z] - r.alt);
-      const double speed = std::hypot(d->qvel[ix.dof_x], d->qvel[ix.dof_z]);
-      if (dev > s.max_deviation_m || speed > s.max_airspeed_mps + 100) {
-        char buf[160];
-        std::snprintf(buf, sizeof(buf), "diverged at %s: %.0f m from the reference, ground speed %.0f m/s",
-                      at(t + dt).c_str(), dev, speed);
-        res.status = SimStatus::Diverged;
-        res.message = buf;
-        break;
+      // the divergence guards, at the log rate
+      if ((i + 1) % steps_per_log == 0) {
+        const ReferenceSample r = ref.at(t + dt);
+        const double dev = std::hypot(d->qpos[ix.qpos_x] - r.x, d->qpos[ix.qpos_z] - r.alt);
+        const double speed = std::hypot(d->qvel[ix.dof_x], d->qvel[ix.dof_z]);
+        if (dev > s.max_deviation_m || speed > s.max_airspeed_mps + 100) {
+          char buf[160];
+          std::snprintf(buf, sizeof(buf), "diverged at %s: %.0f m from the reference, ground speed %.0f m/s",
+                        at(t + dt).c_str(), dev, speed);
+          res.status = SimStatus::Diverged;
+          res.message = buf;
+          break;
+        }
       }
     }
   } catch (const MujocoError& e) {
