@@ -5,6 +5,7 @@ add_executable(sim_tests
   mujoco_test_env.cpp
   paper_reference.cpp
   physics_check_test.cpp
+  physics_residuals.cpp
   simulator_test.cpp
   wind_test.cpp
 )
@@ -12,12 +13,14 @@ target_link_libraries(sim_tests PRIVATE tiltwing_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
-# `tiltwing sim` end to end: runs the real binary
+# `tiltwing sim` end to end and the planner's scenarios replayed: runs the real binary
 add_executable(sim_cli_tests
   cli_sim_test.cpp
   paper_reference.cpp
+  physics_residuals.cpp
+  scenario_replay_test.cpp
 )
-target_link_libraries(sim_cli_tests PRIVATE tiltwing_planner nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(sim_cli_tests PRIVATE tiltwing_sim nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sim_cli_tests PRIVATE ${TILTWING_TEST_DEFS})
 add_dependencies(sim_cli_tests tiltwing)
 gtest_discover_tests(sim_cli_tests DISCOVERY_TIMEOUT 60)

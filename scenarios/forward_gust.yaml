@@ -1,0 +1,87 @@
+# The forward transition with a vertical 1 - cosine gust of 5 m/s while the wing rotates (issue 3).
+# Planning sections: the same as scenarios/paper_forward.yaml (the practical forward.yaml did not exist
+# when this was written); wind does not change the plan, only the simulation.
+name: forward_gust
+description: >
+  Forward transition 0.5 -> 40 m/s on a level 500 m path, simulated through a vertical "1 - cosine"
+  updraft of 5 m/s peaking 30 m after its edge at x = 100 m (mid transition, i_w about 45 deg).
+aircraft: ../models/vahana.xml
+
+path:
+  type: level
+  length_m: 500            # Table I's "time step" 0.5 read as a path step: N = 1000 steps of 0.5 m
+
+mesh:
+  steps: 1000              # N of the uniform mesh
+  graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
+  grade_factor: 0.5        # delta_k <= 0.5 min(m E_k / |f'_k|, E_k / a_max)
+
+boundary:                  # Table II, forward
+  V0_mps: 0.5
+  Vf_mps: 40
+  iw0_deg: 75
+  omega0_dps: 0
+  gamma0_deg: 0
+
+p1:
+  V_min_mps: 0.5           # E_k >= V_min^2; without it the LP optimum stops the aircraft (NOTES.md)
+  time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
+  drag_device: 0           # d: no high-drag device in the forward transition
+  fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
+  solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
+
+dc:
+  degree: 12               # 2n (the paper's 26 inflates curvature; NOTES.md)
+  alpha_fit_deg: [-30, 80] # inside the poles of T(tau, alpha) at -87.7 and 91.9 deg
+  grid: [32, 32]           # lookup table nodes in V and tau
+  weights: speed           # bilinear weights linear in V = sqrt(E) (NOTES.md)
+  mode: table              # the paper's lookup table
+
+tube:
+  alpha_e_max_deg: 15      # |alpha_e| <= 15 deg: no near-stall operation
+  thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
+
+planner:
+  outer_max_iter: 1        # the paper's runs: 1 outer iteration (P1 once)
+  inner_max_iter: 3        # and at most 3 P2 iterations
+  eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
+  tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+# ---- simulation (tiltwing sim; every key optional, defaults shown) ----
+sim:
+  log_hz: 100              # sim.csv rate; its period must be a multiple of the physics step
+  timestep_s: 0            # physics step [s]; 0: the model's <option timestep> (2 ms, RK4)
+  extra_time_s: 0          # keep simulating after the plan ends (last thrust, wing held)
+  blend_speed_mps: 0.05    # below this airspeed the lift direction blends to the propeller axis
+  max_airspeed_mps: 200    # divergence guards: beyond either the run fails (exit code 4)
+  max_deviation_m: 5000
+
+controller:
+  type: tvlqr              # open_loop (planned T, M only) | tvlqr (plus time-varying LQR feedback)
+  rate_hz: 100             # commands held between ticks (zero-order hold)
+  linearise_every: 5       # mjd_transitionFD every 5 ticks (20 Hz), A and B linear in between
+  weights:                 # Bryson's rule: the largest acceptable size of each term
+    along_m: 5             #   along-path position error
+    cross_m: 0.5           #   cross-track position error (altitude on this level path)
+    speed_mps: 0.5         #   speed error
+    normal_speed_mps: 0.5  #   flight-path angle error as V (gamma - gamma_ref)
+    iw_deg: 2              #   tiltwing angle error
+    iw_rate_dps: 2         #   tilt-rate error
+    theta_deg: 5           #   pitch (held by the model's pitch-hold loop)
+    theta_rate_dps: 20
+    thrust_N: 500          #   thrust correction
+    torque_Nm: 25          #   tilt-torque correction
+
+wind:                      # a list of components that add up: constant, one_minus_cosine, dryden
+  - model: one_minus_cosine
+    amplitude_mps: 5       # peak gust speed
+    gradient_length_m: 30  # H: from the gust edge to its peak (FAR 25.341 shape, 2H long)
+    start_m: 100           # x of the gust edge, fixed to the ground
+    direction_deg: 90      # from +x, positive up: a vertical updraft
+  # - model: constant
+  #   velocity_mps: [-3, 0]  # a 3 m/s headwind
+  # - model: dryden          # MIL-F-8785C low altitude
+  #   intensity: light       # light | moderate | severe (W20 = 15, 30, 45 kt), or w20_mps
+  #   seed: 1
+  #   height_agl_m: 30       # height of altitude 0 above the ground (the model's ground is 30 m below)

@@ -1,0 +1,143 @@
+// The planner's own plans replayed in the simulator (issue 3's scenario tests): paper_forward and
+// forward with tvlqr in calm air, forward_gust with tvlqr against open_loop, and the physical check
+// on a real sim.csv. Each scenario is planned once by the real binary; a scenario file that does
+// not exist yet is skipped with a message.
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "physics_residuals.h"
+#include "sim/sim_log.h"
+
+namespace tiltwing {
+namespace {
+
+const std::string kBinary = TILTWING_BINARY;
+const std::string kScenarios = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0;
+}
+
+int runQuiet(const std::string& cmd, const std::string& log) {
+  const int status = std::system((cmd + " >'" + log + "' 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string readFile(const std::string& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// plans a scenario once per test binary; returns the plan folder or "" (with a reason) on failure
+std::string planned(const std::string& name, std::string* why) {
+  static std::map<std::string, std::string> cache;
+  if (cache.count(name)) return cache[name];
+  const std::string dir = ::testing::TempDir() + "replay_" + name;
+  const std::string log = dir + ".plan.log";
+  std::system(("rm -rf '" + dir + "'").c_str());
+  const int code = runQuiet(kBinary + " plan '" + kScenarios + name + ".yaml' --out '" + dir + "'", log);
+  cache[name] = code == 0 ? dir : "";
+  if (code != 0) *why = "tiltwing plan " + name + " exited " + std::to_string(code) + ":\n" + readFile(log);
+  return cache[name];
+}
+
+struct Tracking {
+  nlohmann::json j;
+  std::string dir;
+  double get(const char* k) const { return j.at(k).get<double>(); }
+};
+
+// simulates `scenario` on the plan of `plan_of` with a controller; fails the test on a non-zero exit
+Tracking simulated(const std::string& scenario, const std::string& plan_of, const std::string& controller) {
+  std::string why;
+  const std::string plan_dir = planned(plan_of, &why);
+  EXPECT_FALSE(plan_dir.empty()) << why;
+  if (plan_dir.empty()) return {};
+  const std::string dir = ::testing::TempDir() + "replay_" + scenario + "_" + controller;
+  const std::string log = dir + ".sim.log";
+  std::system(("rm -rf '" + dir + "'").c_str());
+  const int code = runQuiet(kBinary + " sim '" + kScenarios + scenario + ".yaml' --plan '" + plan_dir +
+                                "/plan.csv' --out '" + dir + "' --controller " + controller,
+                            log);
+  EXPECT_EQ(code, 0) << readFile(log);
+  if (code != 0) return {};
+  std::ifstream in(dir + "/summary.json");
+  Tracking t{nlohmann::json::parse(in)["tracking"], dir};
+  std::printf("%-14s %-9s max alt dev %7.3f m, rms path dev %7.3f m, max speed err %6.3f m/s, final speed err "
+              "%+6.3f m/s, max alpha_e %5.2f deg, saturated %5.1f%%, tube exits %5.1f%%, E %.4g J, %.0f steps/s\n",
+              scenario.c_str(), controller.c_str(), t.get("max_alt_dev_m"), t.get("rms_path_dev_m"),
+              t.get("max_speed_err_mps"), t.get("final_speed_err_mps"), t.get("max_alpha_e_deg"),
+              100 * t.get("saturation_fraction"), 100 * t.get("tube_exit_fraction"), t.get("energy_J"),
+              t.get("steps_per_s"));
+  return t;
+}
+
+#define REQUIRE_SCENARIO(name)                                                                   \
+  if (!exists(kScenarios + name + ".yaml")) GTEST_SKIP() << "scenarios/" name ".yaml does not exist yet"
+
+// issue 3: tvlqr in calm air keeps the planned altitude within 2 m and the speed within 1 m/s, and
+// ends within 1 m/s of V_f
+void expectCalmTracking(const std::string& name) {
+  const Tracking t = simulated(name, name, "tvlqr");
+  if (t.dir.empty()) return;
+  EXPECT_LE(t.get("max_alt_dev_m"), 2.0);
+  EXPECT_LE(t.get("max_speed_err_mps"), 1.0);
+  EXPECT_LE(std::abs(t.get("final_speed_err_mps")), 1.0);
+  simulated(name, name, "open_loop");  // reported beside it
+}
+
+TEST(ScenarioReplay, PaperForwardTvlqrCalm) {
+  REQUIRE_SCENARIO("paper_forward");
+  expectCalmTracking("paper_forward");
+}
+
+TEST(ScenarioReplay, ForwardTvlqrCalm) {
+  REQUIRE_SCENARIO("forward");
+  expectCalmTracking("forward");
+}
+
+TEST(ScenarioReplay, PaperBackwardTvlqrCalm) {
+  REQUIRE_SCENARIO("paper_backward");
+  expectCalmTracking("paper_backward");
+}
+
+TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
+  REQUIRE_SCENARIO("forward_gust");
+  const Tracking cl = simulated("forward_gust", "forward_gust", "tvlqr");
+  const Tracking ol = simulated("forward_gust", "forward_gust", "open_loop");
+  if (cl.dir.empty() || ol.dir.empty()) return;
+  EXPECT_LE(cl.get("max_alt_dev_m"), 10.0);
+  EXPECT_LT(cl.get("max_alt_dev_m"), 0.5 * ol.get("max_alt_dev_m"));
+  EXPECT_LT(cl.get("rms_path_dev_m"), 0.5 * ol.get("rms_path_dev_m"));
+  // the gust was met: 5 m/s vertical at its peak
+  const SimLog log = readSimCsv(cl.dir + "/sim.csv");
+  double peak = 0;
+  for (double w : log.wind_z) peak = std::max(peak, w);
+  EXPECT_NEAR(peak, 5, 0.05);
+}
+
+TEST(ScenarioReplay, PhysicalCheckOnARealPlan) {
+  // acceptance 2 on the planner's plan: finite differences of sim.csv against (1)-(3)
+  REQUIRE_SCENARIO("forward_gust");
+  const Tracking t = simulated("forward_gust", "forward_gust", "tvlqr");
+  if (t.dir.empty()) return;
+  const ref::Residuals r = ref::physicsResiduals(readSimCsv(t.dir + "/sim.csv"), false);
+  ref::printResiduals("forward_gust tvlqr", r);
+  EXPECT_LT(r.accel_rms_g, 0.03);
+  EXPECT_LT(r.iw_rms, 0.03);
+}
+
+}  // namespace
+}  // namespace tiltwing
