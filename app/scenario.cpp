@@ -91,6 +91,7 @@ void readP1(YamlMap m, SpeedProfileSettings* s, LoopSettings* loop) {
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 1000000));
   s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
   loop->fix_initial_trim = m.boolean("fix_initial_trim", loop->fix_initial_trim);
+  s->start_jerk = m.number("start_jerk_mps3", s->start_jerk, 0, 1e3);
   m.finish();
 }
 

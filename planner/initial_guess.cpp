@@ -72,10 +72,12 @@ bool bracketRoot(const std::function<double(double)>& r, double lo, double hi, d
 }  // namespace
 
 TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
-                      const std::vector<double>& alpha_lo, const std::vector<double>& alpha_hi, double alpha_start) {
+                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start) {
   const int n = static_cast<int>(target.size());
   TrimResult res;
   res.alpha.assign(n, alpha_start);
+  res.alpha_lo.assign(n, 0.0);
+  res.alpha_hi.assign(n, 0.0);
   nlopt::opt opt(nlopt::LD_SLSQP, 1);
   opt.set_xtol_abs(1e-12);
   opt.set_ftol_abs(1e-16);
@@ -85,7 +87,13 @@ TrimResult trimAngles(const std::function<double(int, double)>& f, const std::ve
   opt.set_min_objective(trimObjective, &data);
   double prev = alpha_start;
   for (int k = 0; k < n; ++k) {
-    const double lo = alpha_lo[k], hi = alpha_hi[k];
+    double lo = 0, hi = 0;
+    if (!bounds(k, prev, &lo, &hi)) {
+      res.empty_step = k;
+      return res;
+    }
+    res.alpha_lo[k] = lo;
+    res.alpha_hi[k] = hi;
     data.k = k;
     data.target = target[k];
     data.start = std::clamp(prev, lo, hi);

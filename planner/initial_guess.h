@@ -13,6 +13,8 @@ namespace tiltwing {
 /// Trim angles of attack f_k(alpha) = m g cos gamma*_k + m E_k gamma*'_k, solved with NLopt LD_SLSQP.
 struct TrimResult {
   std::vector<double> alpha;  // (N) trim alpha per step [rad]; the closest bound where no trim exists
+  std::vector<double> alpha_lo, alpha_hi;  // (N) the alpha bounds each step was trimmed within [rad]
+  int empty_step = -1;        // first step whose bounds were empty (then nothing else is filled)
   int untrimmed = 0;          // steps without a trim within their alpha bounds
   int first_untrimmed = -1, last_untrimmed = -1;
   double worst_deficit = 0;   // largest |f - target| at the clamped alpha [N]
@@ -21,8 +23,9 @@ struct TrimResult {
 
 /// Solves the trim of every step within [alpha_lo_k, alpha_hi_k]; `f(k, alpha)` is the normal force.
 /// Where no root exists, alpha is the bound closest to trim and the step is counted as untrimmed.
+/// `bounds(k, alpha_ref, lo, hi)` gives step k's alpha interval around the previous step's trim (false: empty).
 TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
-                      const std::vector<double>& alpha_lo, const std::vector<double>& alpha_hi, double alpha_start);
+                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start);
 
 /// Time-varying LQR of the discrete tilt dynamics (30)-(31) about a reference, with saturation.
 struct TiltTracker {

@@ -43,20 +43,49 @@ double trimTau(const AircraftParams& p, double alpha, double energy, double targ
   return 0.5 * (lo + hi);
 }
 
-// per-step alpha bounds from |alpha_e| <= alpha_e,max, the fit range and Table I
-void alphaBounds(const AircraftParams& p, const DcDecomposition& dc, double alpha_e_max, double energy, double tau,
-                 double* lo, double* hi) {
+// Per-step alpha bounds from |alpha_e| <= alpha_e,max, the fit range and Table I: the interval of feasible
+// alpha that contains (or is nearest to) alpha_ref. With the exact elimination of T, alpha_e is not monotone
+// in alpha at fixed (E, tau): near hover angles T = tau / (cos a + lambda sin a - kappa) grows, the wake
+// dominates and alpha_e falls again, so the feasible set can be two intervals. Returns false if empty.
+bool alphaBounds(const AircraftParams& p, const DcDecomposition& dc, double alpha_e_max, double energy, double tau,
+                 double alpha_ref, double* lo, double* hi) {
   const double a_lo = std::max(p.alpha_min, dc.alphaLo()), a_hi = std::min(p.alpha_max, dc.alphaHi());
-  auto ae = [&](double a) { return effectiveAlpha(p, a, energy, tau); };
-  auto solve = [&](double target, double x0, double x1) {  // alpha_e is monotone in alpha (NOTES.md)
-    for (int it = 0; it < 100; ++it) {
-      const double m = 0.5 * (x0 + x1);
-      (ae(m) < target ? x0 : x1) = m;
+  auto ok = [&](double a) { return std::fabs(effectiveAlpha(p, a, energy, tau)) <= alpha_e_max; };
+  const double step = 0.25 * M_PI / 180;
+  double a = std::clamp(alpha_ref, a_lo, a_hi);
+  if (!ok(a)) {
+    // the nearest feasible angle, searching outwards
+    bool found = false;
+    for (double d = step; !found && (a - d >= a_lo || a + d <= a_hi); d += step) {
+      for (double c : {a - d, a + d}) {
+        if (!found && c >= a_lo && c <= a_hi && ok(c)) {
+          a = c;
+          found = true;
+        }
+      }
     }
-    return 0.5 * (x0 + x1);
+    if (!found) return false;
+  }
+  auto edge = [&](double inside, double limit) {  // walk from a feasible angle towards limit, then bisect
+    const double dir = limit > inside ? 1 : -1;
+    double x = inside;
+    while (dir * (limit - x) > 0) {
+      const double nx = dir > 0 ? std::min(x + step, limit) : std::max(x - step, limit);
+      if (!ok(nx)) {
+        double in = x, out = nx;
+        for (int it = 0; it < 60; ++it) {
+          const double m = 0.5 * (in + out);
+          (ok(m) ? in : out) = m;
+        }
+        return in;
+      }
+      x = nx;
+    }
+    return limit;
   };
-  *hi = ae(a_hi) <= alpha_e_max ? a_hi : solve(alpha_e_max, std::max(a_lo, 0.0), a_hi);
-  *lo = ae(a_lo) >= -alpha_e_max ? a_lo : solve(-alpha_e_max, a_lo, std::min(a_hi, 0.0));
+  *hi = edge(a, a_hi);
+  *lo = edge(a, a_lo);
+  return true;
 }
 
 struct Guess {
@@ -130,7 +159,16 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
   const double e0 = bc.v0 * bc.v0, ef = bc.vf * bc.vf;
   const double zeta0 = bc.omega0 / bc.v0;
   const double alpha0 = bc.iw0 - bc.gamma0;
-  auto solveP1 = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate) {
+  // trim acceleration at the start: a_0 of the tilt-aware start (NaN if the start cannot be trimmed)
+  auto trimAccel0 = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate) {
+    const double tgt0 = p.mass * p.gravity * std::cos(gam[0]) + p.mass * e0 * gam_rate[0];
+    const double tau0 = trimTau(p, alpha0, e0, tgt0);
+    (void)ps;
+    return (tau0 - energyCoefficient(p, gam_rate[0], s.p1.drag_device) * e0 - gravityTerm(p, gam[0])) / p.mass;
+  };
+  // t_prev (N+1, or null): times of a previous profile, for the tilt-aware start's bounds
+  auto solveP1 = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate,
+                     const std::vector<double>* t_prev) {
     SpeedProfileProblem prob;
     prob.delta = ps.delta;
     prob.gamma = gam;
@@ -152,23 +190,63 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
                                            gravityTerm(p, gam[0]));
       const double alpha1 = bc.iw0 + zeta0 * ps.delta[0] - bc.gamma0;
       const double tgt1 = p.mass * p.gravity * std::cos(gam[1]) + p.mass * e1 * gam_rate[1];
-      prob.fixed_tau_index = {0, 1};
       const double tau1 = trimTau(p, alpha1, std::max(e1, 1e-9), tgt1);
       if (!std::isfinite(tau1)) {
         throw PlannerInputError("p1.fix_initial_trim: no thrust T <= T_bar trims step 1; set p1.fix_initial_trim: false");
       }
+      prob.fixed_tau_index = {0, 1};
       prob.fixed_tau_value = {tau0, tau1};
     }
-    const std::string pre = speedProfilePrecheck(p, prob, s.p1);
-    if (!pre.empty()) throw PlannerInputError(pre);
-    return solveSpeedProfile(p, prob, s.p1);
+    if (t_prev && s.p1.start_jerk > 0) {
+      // tilt-aware start: |a(t) - a_0| <= j t, with t from the previous profile (a fixed point)
+      double a0 = trimAccel0(ps, gam, gam_rate);
+      if (!std::isfinite(a0)) a0 = 0;
+      const size_t nn = ps.delta.size();
+      prob.accel_hi.resize(nn);
+      prob.accel_lo.resize(nn);
+      for (size_t k = 0; k < nn; ++k) {
+        const double tk = (*t_prev)[k];
+        prob.accel_hi[k] = std::min(p.accel_max, std::max(a0, 0.0) + s.p1.start_jerk * tk);
+        prob.accel_lo[k] = std::max(p.accel_min, std::min(a0, 0.0) - s.p1.start_jerk * tk);
+      }
+    }
+    // physically impossible data (e.g. a path too short for the acceleration limit) comes back as an
+    // infeasible status with its diagnosis; malformed data is an input error
+    try {
+      return solveSpeedProfile(p, prob, s.p1);
+    } catch (const std::invalid_argument& e) {
+      throw PlannerInputError(e.what());
+    }
+  };
+  auto profileTimes = [](const std::vector<double>& delta, const std::vector<double>& energy) {
+    std::vector<double> t(energy.size(), 0.0);
+    for (size_t k = 0; k + 1 < energy.size(); ++k) t[k + 1] = t[k] + delta[k] / std::sqrt(std::max(energy[k], 1e-12));
+    return t;
+  };
+  // P1, and with the tilt-aware start the fixed point of its time-dependent bounds
+  auto solveP1Full = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate) {
+    SpeedProfileResult r = solveP1(ps, gam, gam_rate, nullptr);
+    if (!(s.p1.start_jerk > 0)) return r;
+    std::vector<double> t = profileTimes(ps.delta, r.energy);
+    for (int it = 0; it < 8 && usable(r.status); ++it) {
+      SpeedProfileResult r2 = solveP1(ps, gam, gam_rate, &t);
+      if (!usable(r2.status)) return r2;
+      const std::vector<double> t2 = profileTimes(ps.delta, r2.energy);
+      double change = 0;
+      for (size_t k = 0; k < t.size(); ++k) change = std::max(change, std::fabs(t2[k] - t[k]));
+      // average the times: the map t -> t' overshoots (slower bounds give later times give looser bounds)
+      for (size_t k = 0; k < t.size(); ++k) t[k] = 0.5 * (t[k] + t2[k]);
+      r = std::move(r2);
+      if (change < 0.01) break;  // [s]: far below the time scale of the ramp
+    }
+    return r;
   };
 
   std::vector<double> mesh = uniformMesh(length, steps);
   res.uniform_points = mesh.size();
   PathSamples ps = discretisePath(path, mesh);
   t0 = Clock::now();
-  SpeedProfileResult p1 = solveP1(ps, ps.gamma, ps.gamma_rate);
+  SpeedProfileResult p1 = solveP1Full(ps, ps.gamma, ps.gamma_rate);
   if (s.mesh.graded && usable(p1.status)) {
     // delta_k <= c min(m E / |f'|, E / a_max) at the trim, from the uniform-mesh P1 profile
     const std::vector<double> coarse_s = mesh, coarse_e = p1.energy, coarse_tau = p1.tau;
@@ -214,7 +292,7 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       throw PlannerInputError(std::string("mesh: ") + e.what());
     }
     ps = discretisePath(path, mesh);
-    p1 = solveP1(ps, ps.gamma, ps.gamma_rate);
+    p1 = solveP1Full(ps, ps.gamma, ps.gamma_rate);
   }
   res.time_p1 = since(t0);
   res.mesh_points = mesh.size();
@@ -249,7 +327,7 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     res.outer_iterations = outer;
     if (outer > 1) {
       t0 = Clock::now();
-      p1 = solveP1(ps, gstar, gstar_rate);
+      p1 = solveP1Full(ps, gstar, gstar_rate);
       res.time_p1 += since(t0);
       res.p1_status = p1.status;
       res.p1_objective = p1.objective;
@@ -268,17 +346,27 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     const std::vector<double>& tau = p1.tau;
     guess.energy = p1.energy;
 
-    // per-step alpha bounds from the alpha_e limit
-    tp.alpha_lo.resize(n);
-    tp.alpha_hi.resize(n);
-    for (size_t k = 0; k < n; ++k) alphaBounds(p, *dc, s.tube.alpha_e_max, guess.energy[k], tau[k], &tp.alpha_lo[k], &tp.alpha_hi[k]);
-
     // ---- initial feasible guess: trim, tracking torque, simulation of (29)-(31) ----
     t0 = Clock::now();
     std::vector<double> target(n);
     for (size_t k = 0; k < n; ++k) target[k] = mg * std::cos(gstar[k]) + p.mass * guess.energy[k] * gstar_rate[k];
     const auto fk = [&](int k, double a) { return normalForce(p, a, guess.energy[k], tau[k]); };
-    const TrimResult trim = trimAngles(fk, target, tp.alpha_lo, tp.alpha_hi, alpha0);
+    // each step's alpha interval is the one around the previous step's trim: a transition moves through them
+    const auto bounds = [&](int k, double ref, double* lo, double* hi) {
+      return alphaBounds(p, *dc, s.tube.alpha_e_max, guess.energy[k], tau[k], ref, lo, hi);
+    };
+    const TrimResult trim = trimAngles(fk, target, bounds, alpha0);
+    if (trim.empty_step >= 0) {
+      const size_t k = static_cast<size_t>(trim.empty_step);
+      res.status = SolveStatus::Infeasible;
+      res.diagnosis = fmt("no angle of attack in the fit range keeps |alpha_e| <= %.3g deg at step k = %zu "
+                          "(s = %.2f m, V = %.2f m/s, tau = %.0f N)", s.tube.alpha_e_max * kDeg, k, ps.s[k],
+                          std::sqrt(guess.energy[k]), tau[k]);
+      res.time_total = since(t_start);
+      return res;
+    }
+    tp.alpha_lo = trim.alpha_lo;
+    tp.alpha_hi = trim.alpha_hi;
     std::string trim_note;
     if (trim.untrimmed > 0) {
       trim_note = trim.message + fmt(" (s = %.1f..%.1f m, V = %.2f..%.2f m/s)", ps.s[trim.first_untrimmed],
@@ -340,6 +428,13 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       tp.zeta_guess = guess.zeta;
       tp.torque_guess = guess.torque;
       for (size_t k = 0; k < n; ++k) {
+        // the alpha interval where the guess flies (it may have left the trim's)
+        const double a_guess = guess.iw[k] - guess.gamma[k];
+        double lo = 0, hi = 0;
+        if (alphaBounds(p, *dc, s.tube.alpha_e_max, tp.energy[k], tau[k], a_guess, &lo, &hi)) {
+          tp.alpha_lo[k] = lo;
+          tp.alpha_hi[k] = hi;
+        }
         const DcPair pair = dc->at(tp.energy[k], tau[k]);
         quadraticRefit(*dc, pair, guess.iw[k] - guess.gamma[k], s.tube.refit_half_width, &tp.g[k], &tp.h[k]);
       }

@@ -58,6 +58,11 @@ std::string inputError(const AircraftParams& p, const SpeedProfileProblem& prob,
   if (prob.gamma.size() != n || prob.gamma_rate.size() != n)
     return format("sizes differ: delta has %zu steps, gamma %zu, gamma_rate %zu (all must be N)", n,
                   prob.gamma.size(), prob.gamma_rate.size());
+  for (const auto* v : {&prob.accel_lo, &prob.accel_hi}) {
+    if (!v->empty() && v->size() != n) return format("per-step acceleration limits have %zu entries, expected N = %zu", v->size(), n);
+    for (double a : *v)
+      if (!std::isfinite(a)) return "per-step acceleration limits must be finite";
+  }
   if (prob.fixed_tau_index.size() != prob.fixed_tau_value.size())
     return format("fixed_tau_index has %zu entries but fixed_tau_value %zu", prob.fixed_tau_index.size(),
                   prob.fixed_tau_value.size());
@@ -148,8 +153,11 @@ Data buildData(const AircraftParams& p, const SpeedProfileProblem& prob, const S
   const int n = static_cast<int>(prob.delta.size());
   d.n = n;
   d.mass = p.mass;
-  d.accel_lo = p.accel_min;
-  d.accel_hi = p.accel_max;
+  // per-step limits (the tilt-aware start, planner.h) may only tighten the aircraft's
+  d.accel_lo.assign(n, p.accel_min);
+  d.accel_hi.assign(n, p.accel_max);
+  for (int k = 0; k < n && k < static_cast<int>(prob.accel_lo.size()); ++k) d.accel_lo[k] = std::max(p.accel_min, prob.accel_lo[k]);
+  for (int k = 0; k < n && k < static_cast<int>(prob.accel_hi.size()); ++k) d.accel_hi[k] = std::min(p.accel_max, prob.accel_hi[k]);
   d.power_max = p.power_max();
   d.e_max = p.speed_max * p.speed_max;
   d.time_weight = s.time_weight;
@@ -204,10 +212,10 @@ std::string reachabilityDiagnosis(const Data& dt) {
     const double c = dt.c[k], g = dt.d[k], del = dt.delta[k];
     const double tlo = dt.tau_lo[k], thi = dt.tau_hi[k];
     const bool fixed = tlo == thi;
-    const double f_tol = 1e-9 * std::max({1.0, std::fabs(thi), std::fabs(g), std::fabs(c) * hi, m * std::fabs(dt.accel_lo)});
+    const double f_tol = 1e-9 * std::max({1.0, std::fabs(thi), std::fabs(g), std::fabs(c) * hi, m * std::fabs(dt.accel_lo[k])});
     // E_k values for which some tau exists: c E >= tlo - m a_hi - g (A) and c E <= thi - m a_lo - g (B)
     double jlo = lo, jhi = hi;
-    const double a_rhs = tlo - m * dt.accel_hi - g, b_rhs = thi - m * dt.accel_lo - g;
+    const double a_rhs = tlo - m * dt.accel_hi[k] - g, b_rhs = thi - m * dt.accel_lo[k] - g;
     bool a_fail = false, b_fail = false;
     if (c > 0) {
       jlo = std::max(jlo, (a_rhs - f_tol) / c);
@@ -230,27 +238,27 @@ std::string reachabilityDiagnosis(const Data& dt) {
       if (a_fail)
         return format("step k = %d (s = %.6g m): at every reachable speed V in [%.4g, %.4g] m/s, even %s accelerates "
                       "faster than a_hi = %g m/s^2 (gravity term d_k = %.6g N: descent too steep?)",
-                      k, s, vlo, vhi, tau_txt.c_str(), dt.accel_hi, g);
+                      k, s, vlo, vhi, tau_txt.c_str(), dt.accel_hi[k], g);
       return format("step k = %d (s = %.6g m): at every reachable speed V in [%.4g, %.4g] m/s, drag and gravity "
                     "c_k E + d_k (c_k = %.6g, d_k = %.6g N) decelerate faster than a_lo = %g m/s^2 even at %s%s",
-                    k, s, vlo, vhi, c, g, dt.accel_lo,
+                    k, s, vlo, vhi, c, g, dt.accel_lo[k],
                     fixed ? format("the fixed tau_%d = %g N", k, thi).c_str() : format("tau = T_bar = %g N", thi).c_str(),
                     fixed ? "" : " (the drag device d may be too large)");
     }
     // E_{k+1} range: max is concave piecewise linear in E_k, min convex; check ends and kinks
-    auto next_max = [&](double e) { return e + 2 * del * std::min((thi - c * e - g) / m, dt.accel_hi); };
-    auto next_min = [&](double e) { return e + 2 * del * std::max((tlo - c * e - g) / m, dt.accel_lo); };
+    auto next_max = [&](double e) { return e + 2 * del * std::min((thi - c * e - g) / m, dt.accel_hi[k]); };
+    auto next_min = [&](double e) { return e + 2 * del * std::max((tlo - c * e - g) / m, dt.accel_lo[k]); };
     double e_at_max = next_max(jlo) >= next_max(jhi) ? jlo : jhi;
     double nhi = next_max(e_at_max);
     double e_at_min = next_min(jlo) <= next_min(jhi) ? jlo : jhi;
     double nlo = next_min(e_at_min);
     if (c != 0) {
-      const double kmax = (thi - g - m * dt.accel_hi) / c, kmin = (tlo - g - m * dt.accel_lo) / c;
+      const double kmax = (thi - g - m * dt.accel_hi[k]) / c, kmin = (tlo - g - m * dt.accel_lo[k]) / c;
       if (kmax > jlo && kmax < jhi && next_max(kmax) > nhi) nhi = next_max(e_at_max = kmax);
       if (kmin > jlo && kmin < jhi && next_min(kmin) < nlo) nlo = next_min(e_at_min = kmin);
     }
-    if ((thi - c * e_at_max - g) / m < dt.accel_hi) ++up.thrust; else ++up.accel;
-    if ((tlo - c * e_at_min - g) / m > dt.accel_lo) ++down.thrust; else ++down.accel;
+    if ((thi - c * e_at_max - g) / m < dt.accel_hi[k]) ++up.thrust; else ++up.accel;
+    if ((tlo - c * e_at_min - g) / m > dt.accel_lo[k]) ++down.thrust; else ++down.accel;
     s += del;
     const double blo = dt.e_lo[k + 1], bhi = dt.e_hi[k + 1];
     const int kk = k + 1;
@@ -315,7 +323,7 @@ std::string worstViolation(const Data& dt, const SpeedProfileResult& r) {
   for (int k = 0; k < n; ++k) {
     const double e = r.energy[k], e1 = r.energy[k + 1], diff = e1 - e;
     consider(std::fabs(diff + dt.h[k] * (dt.c[k] * e - r.tau[k] + dt.d[k])), k, "dynamics (17) [m^2/s^2]");
-    consider(std::max(2 * dt.delta[k] * dt.accel_lo - diff, diff - 2 * dt.delta[k] * dt.accel_hi), k,
+    consider(std::max(2 * dt.delta[k] * dt.accel_lo[k] - diff, diff - 2 * dt.delta[k] * dt.accel_hi[k]), k,
              "acceleration limit [m^2/s^2]");
     consider(dt.h[k] * std::max(dt.tau_lo[k] - r.tau[k], r.tau[k] - dt.tau_hi[k]), k, "thrust bound, times h_k [m^2/s^2]");
     consider(std::max(dt.e_lo[k] - e, e - dt.e_hi[k]), k, "speed bound on E_k [m^2/s^2]");

@@ -19,6 +19,8 @@ struct SpeedProfileSettings {
   Solver solver = Solver::Auto; // Auto: CLP for w_t = 0, IPOPT otherwise
   int max_iter = 3000;          // IPOPT iteration limit
   double tol = 1e-9;            // IPOPT tolerance
+  double start_jerk = 0;        // tilt-aware start (beyond the paper; 0 = off, the paper): |a(t)| may grow from the
+                                // initial trim acceleration a_0 by at most this rate, a_hi(t) = a_0 + j t [m/s^3]
 };
 
 /// Data of one P1 instance on a mesh of N steps.
@@ -29,6 +31,7 @@ struct SpeedProfileProblem {
   double e0 = 0.25, ef = 1600;     // E_0 = V0^2, E_N = Vf^2 [m^2/s^2]
   std::vector<int> fixed_tau_index;     // steps whose tau is fixed (initial trim, NOTES.md)
   std::vector<double> fixed_tau_value;  // their values [N]
+  std::vector<double> accel_lo, accel_hi;  // (N or empty) per-step acceleration limits, tightening the aircraft's [m/s^2]
 };
 
 /// Solution of P1.

@@ -19,7 +19,7 @@ namespace p1 {
 struct Data {
   int n = 0;                    // N, number of steps
   double mass = 0;              // m [kg]
-  double accel_lo = 0, accel_hi = 0;  // a_lo, a_hi [m/s^2]
+  std::vector<double> accel_lo, accel_hi;  // (N) a_lo, a_hi per step [m/s^2]
   double power_max = 0;         // P_bar [W]
   double e_max = 0;             // V_bar^2 [m^2/s^2]
   double time_weight = 0;       // w_t [1/s]

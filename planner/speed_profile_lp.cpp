@@ -53,8 +53,8 @@ void buildLpMatrix(const Data& dt, LpMatrix* lp) {
   lp->start[dt.numVars()] = nz;
   for (int k = 0; k < n; ++k) {
     lp->row_lo[k] = lp->row_hi[k] = -dt.h[k] * dt.d[k];
-    lp->row_lo[n + k] = 2 * dt.delta[k] * dt.accel_lo;
-    lp->row_hi[n + k] = 2 * dt.delta[k] * dt.accel_hi;
+    lp->row_lo[n + k] = 2 * dt.delta[k] * dt.accel_lo[k];
+    lp->row_hi[n + k] = 2 * dt.delta[k] * dt.accel_hi[k];
   }
 }
 
