@@ -70,6 +70,14 @@ SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSett
                   100 * m.saturation_fraction);
     std::cerr << line << "\n";
   }
+  // a plan that violates (1)-(2) cannot be tracked closely by any controller: say so
+  if (m.plan_vdot_residual_rms_g > 0.02 || m.plan_normal_residual_rms_g > 0.02) {
+    std::snprintf(line, sizeof(line),
+                  "[sim] note: the plan itself violates the equations of motion: RMS residual %.3f g in (1) "
+                  "(speed), %.3f g in (2) (flight-path angle); its inputs cannot fly its states exactly",
+                  m.plan_vdot_residual_rms_g, m.plan_normal_residual_rms_g);
+    std::cerr << line << "\n";
+  }
   return r;
 }
 
@@ -100,6 +108,8 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   j["steps_per_s"] = jsonNumber(m.steps_per_s);
   j["real_time_factor"] = jsonNumber(m.real_time_factor);
   j["design_s"] = jsonNumber(m.design_s);
+  j["plan_vdot_residual_rms_g"] = jsonNumber(m.plan_vdot_residual_rms_g);
+  j["plan_normal_residual_rms_g"] = jsonNumber(m.plan_normal_residual_rms_g);
   j["control_hz"] = jsonNumber(sc.controller.rate_hz);
   j["log_hz"] = jsonNumber(sc.sim.log_hz);
   return j;

@@ -5,6 +5,7 @@ add_library(tiltwing_sim
   aircraft_indices.cpp
   aircraft_loader.cpp
   mujoco_messages.cpp
+  plan_consistency.cpp
   plan_reference.cpp
   sim_log.cpp
   simulator.cpp

@@ -8,6 +8,7 @@
 #include "sim/aircraft_indices.h"
 #include "sim/aircraft_loader.h"
 #include "sim/mujoco_messages.h"
+#include "sim/plan_consistency.h"
 #include "sim/plan_reference.h"
 
 namespace tiltwing {
@@ -69,7 +70,9 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
   const PlanReference ref(plan);
   const double t0 = ref.startTime();
   const double t_end = ref.endTime() + s.extra_time_s;
-  const long n_steps = static_cast<long>(std::ceil((t_end - t0) / dt - 1e-9));
+  // run to the first log tick at or after the end, so sim.csv keeps its fixed rate to the last row
+  const long log_ticks = static_cast<long>(std::ceil((t_end - t0) / (steps_per_log * dt) - 1e-9));
+  const long n_steps = log_ticks * steps_per_log;
 
   // the controller is designed in still air
   TrackingController controller(cs, ref, ix, m.get());
@@ -128,7 +131,7 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
         sat_m += cmd.torque_saturated;
         sat_any += cmd.thrust_saturated || cmd.torque_saturated;
       }
-      if (i % steps_per_log == 0 || i == n_steps) {
+      if (i % steps_per_log == 0) {
         // positions and velocities at t (mj_step leaves those of its last RK4 stage); no dynamics needed
         mj_kinematics(m.get(), d.get());
         mj_comPos(m.get(), d.get());
@@ -218,6 +221,9 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
   res.metrics.steps = steps;
   res.metrics.steps_per_s = wall > 0 ? steps / wall : 0;
   res.metrics.real_time_factor = wall > 0 ? steps * dt / wall : 0;
+  const PlanConsistency pc = planConsistency(params, plan);
+  res.metrics.plan_vdot_residual_rms_g = pc.vdot_rms_g;
+  res.metrics.plan_normal_residual_rms_g = pc.normal_rms_g;
   return res;
 }
 

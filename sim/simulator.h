@@ -39,7 +39,8 @@ const char* toString(SimStatus s);
 struct SimSettings {
   double log_hz = 100;             // sim.csv rate; its period must be a multiple of the physics step
   double timestep_s = 0;           // physics step [s]; 0: the model's <option timestep> (2 ms, RK4)
-  double extra_time_s = 0;         // simulate this long past the plan's end (last thrust, wing held)
+  double extra_time_s = 0;         // simulate this long past the plan's end (last thrust, wing held);
+                                   // the run ends on the first log tick at or after that time
   double blend_speed_mps = 0.05;   // low-speed regularisation of the lift direction (sim/aerodynamics.h)
   double max_airspeed_mps = 200;   // divergence guard on the air-relative speed
   double max_deviation_m = 5000;   // divergence guard on the distance from the reference position

@@ -44,6 +44,8 @@ struct TrackingMetrics {
   double steps_per_s = 0;             // physics steps per wall-clock second, stepping loop only
   double real_time_factor = 0;        // simulated seconds per wall-clock second
   double design_s = 0;                // controller design time (tvlqr linearisation and Riccati)
+  double plan_vdot_residual_rms_g = 0;   // the plan's own residual of (1) (sim/plan_consistency.h)
+  double plan_normal_residual_rms_g = 0; // and of (2)
 };
 
 /// Fills the log's gamma_lo/gamma_hi columns with the plan's tube at each row's nearest plan point.

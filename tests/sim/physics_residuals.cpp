@@ -44,20 +44,29 @@ Residuals physicsResiduals(const SimLog& l, bool calm) {
     const double ax = (l.x[k + 1] - 2 * l.x[k] + l.x[k - 1]) / (h * h);
     const double az = (l.alt[k + 1] - 2 * l.alt[k] + l.alt[k - 1]) / (h * h);
     s_a += std::pow(ax - 0.5 * (a0[0] + a1[0]), 2) + std::pow(az - 0.5 * (a0[1] + a1[1]), 2);
+    ++r.rows;
+    bool at_stop = false;
+    for (size_t j = k - 1; j <= k + 1; ++j) {
+      at_stop = at_stop || l.iw[j] < 0.5 * M_PI / 180 || l.iw[j] > 99.5 * M_PI / 180;
+    }
+    if (at_stop) {
+      ++r.rows_at_stop;
+      continue;
+    }
     const double iwdd = (l.iw[k + 1] - 2 * l.iw[k] + l.iw[k - 1]) / (h * h);
     s_i += std::pow(iwdd - 0.5 * (l.torque[k - 1] + l.torque[k]) / kJw, 2);
-    ++r.rows;
   }
   r.vdot_rms_g = std::sqrt(s_v / r.rows) / kG;
   r.normal_rms_g = std::sqrt(s_n / r.rows) / kG;
   r.accel_rms_g = std::sqrt(s_a / r.rows) / kG;
-  r.iw_rms = std::sqrt(s_i / r.rows) / (kMmax / kJw);
+  r.iw_rms = r.rows > r.rows_at_stop ? std::sqrt(s_i / (r.rows - r.rows_at_stop)) / (kMmax / kJw) : 0;
   return r;
 }
 
 void printResiduals(const char* name, const Residuals& r) {
-  std::printf("%-30s %zu rows: dV/dt %.2e g, V dgamma/dt %.2e g, world accel %.2e g, i_w'' %.2e of M_bar/J_w\n",
-              name, r.rows, r.vdot_rms_g, r.normal_rms_g, r.accel_rms_g, r.iw_rms);
+  std::printf("%-30s %zu rows: dV/dt %.2e g, V dgamma/dt %.2e g, world accel %.2e g, i_w'' %.2e of M_bar/J_w"
+              " (%zu rows on a tilt stop)\n",
+              name, r.rows, r.vdot_rms_g, r.normal_rms_g, r.accel_rms_g, r.iw_rms, r.rows_at_stop);
 }
 
 }  // namespace ref

@@ -10,6 +10,7 @@
 
 #include "paper_reference.h"
 #include "sim/aircraft_loader.h"
+#include "sim/plan_consistency.h"
 #include "sim/simulator.h"
 
 namespace tiltwing {
@@ -169,6 +170,16 @@ TEST_F(SimulatorTest, SimCsvHasTheIssueColumnsAndRoundTrips) {
   EXPECT_NEAR(back.gamma_hi[50] - back.gamma_lo[50], 1 * M_PI / 180, 1e-9);
 }
 
+TEST_F(SimulatorTest, LogRateIsFixedToTheLastRow) {
+  // a plan ending between log ticks: the run goes on to the next tick, holding the last reference
+  Plan plan = ref::trimPlan(0.5, 1, 0.1);
+  plan.t.back() = 1.013;
+  const SimResult r = run(plan, ControllerType::Tvlqr);
+  ASSERT_EQ(r.status, SimStatus::Ok) << r.message;
+  ASSERT_EQ(r.log.size(), 103u);
+  for (size_t i = 0; i < r.log.size(); ++i) EXPECT_NEAR(r.log.t[i], 0.01 * i, 1e-12);
+}
+
 TEST_F(SimulatorTest, TimestepConverged) {
   const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
   SimSettings fine;
@@ -210,6 +221,23 @@ TEST_F(SimulatorTest, DivergenceIsAStatusNotACrash) {
   EXPECT_EQ(r.status, SimStatus::Diverged);
   EXPECT_NE(r.message.find("from the reference"), std::string::npos) << r.message;
   EXPECT_LT(r.log.t.back(), 30);  // the wing's drag slows the fall, but it stops long before 60 s
+}
+
+TEST_F(SimulatorTest, PlanConsistencyFlagsAPlanItsInputsCannotFly) {
+  // an integrated plan satisfies (1)-(2); a trim plan with 10% more thrust violates both by the
+  // extra force, known in closed form
+  const PlanConsistency ok = planConsistency(params_, ref::integratedPlan(0.5, 30, 30, 5, 0.02));
+  EXPECT_LT(ok.vdot_rms_g, 2e-3);
+  EXPECT_LT(ok.normal_rms_g, 2e-3);
+  Plan plan = ref::trimPlan(20, 5, 0.1);
+  for (double& t : plan.thrust) t *= 1.1;
+  const PlanConsistency bad = planConsistency(params_, plan);
+  const double a = plan.alpha[0], t = plan.thrust[0];
+  const ref::Wake w0 = ref::wake(20, a, t / 1.1), w1 = ref::wake(20, a, t);
+  const double ev = -(0.1 * t / 1.1 * std::cos(a) - (w1.drag - w0.drag)) / ref::kMass / ref::kG;
+  const double en = -(0.1 * t / 1.1 * std::sin(a) + (w1.lift - w0.lift)) / ref::kMass / ref::kG;
+  EXPECT_NEAR(bad.vdot_rms_g, std::abs(ev), 1e-9);
+  EXPECT_NEAR(bad.normal_rms_g, std::abs(en), 1e-9);
 }
 
 TEST_F(SimulatorTest, InconsistentRatesAreInputErrors) {
