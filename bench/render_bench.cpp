@@ -4,6 +4,8 @@
 //   render_bench [MODEL.xml [plan.csv sim.csv]] [--benchmark_* flags]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -11,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "planner/plan_csv.h"
@@ -128,21 +131,99 @@ void BM_Pipeline(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+double processCpu() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);  // all threads: llvmpipe's rasterisers and the encoder included
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// the headline comparison, measured fairly on a shared machine: batches of bare frames and of
+// pipeline frames alternate, so changes in background load hit both alike
+void BM_BareVsPipeline(benchmark::State& state) {
+  const VideoSettings& s = g->settings;
+  GlContext gl;
+  FrameComposer bare(gl, g->model.get(), g->plan, g->log, s);
+  FrameComposer full(gl, g->model.get(), g->plan, g->log, s);
+  VideoEncoderSettings es;
+  es.width = s.width, es.height = s.height, es.fps = s.fps, es.crf = s.crf, es.preset = s.preset;
+  auto async = std::make_unique<AsyncVideoEncoder>(tmpMp4() + ".a.mp4", es);
+  auto inl = std::make_unique<VideoEncoder>(tmpMp4() + ".i.mp4", es);
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(s.width) * s.height * 3);
+  bare.buildScene(bare.frameCount() / 3);
+  const int batch = 12;
+  double wall[3] = {0, 0, 0}, cpu[3] = {0, 0, 0};
+  long frames = 0;
+  int k = 0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    for (int mode = 0; mode < 3; ++mode) {
+      const auto w0 = Clock::now();
+      const double c0 = processCpu();
+      for (int i = 0; i < batch; ++i) {
+        if (mode == 0) {
+          bare.renderer().render(bare.sceneViewport());
+          bare.renderer().readPixelsBottomUp(rgb.data());
+          continue;
+        }
+        full.buildScene(k++ % full.frameCount());
+        full.render();
+        if (mode == 1) {
+          full.readBottomUp(rgb.data());
+          inl->addFrame(rgb.data(), true);
+        } else {
+          full.readBottomUp(async->acquire());
+          async->submit();
+        }
+      }
+      if (mode == 2) async->drain();  // the batch's frames are encoded within its time
+      wall[mode] += std::chrono::duration<double>(Clock::now() - w0).count();
+      cpu[mode] += processCpu() - c0;
+    }
+    frames += batch;
+  }
+  async->finish();
+  inl->finish();
+  std::remove((tmpMp4() + ".a.mp4").c_str());
+  std::remove((tmpMp4() + ".i.mp4").c_str());
+  state.counters["bare_fps"] = frames / wall[0];
+  state.counters["inline_fps"] = frames / wall[1];
+  state.counters["async_fps"] = frames / wall[2];
+  state.counters["bare_cpu_ms"] = 1000 * cpu[0] / frames;
+  state.counters["inline_cpu_ms"] = 1000 * cpu[1] / frames;
+  state.counters["async_cpu_ms"] = 1000 * cpu[2] / frames;
+}
+
 // keeps each benchmark's fps for the closing comparison
 class Reporter : public benchmark::ConsoleReporter {
  public:
   std::map<std::string, double> fps;
+  std::map<std::string, double> paired;
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
       auto it = r.counters.find("fps");
       if (it != r.counters.end()) fps[r.benchmark_name()] = it->second;
+      if (r.counters.count("bare_fps")) {
+        for (const auto& [k, v] : r.counters) paired[k] = v;
+      }
     }
   }
 };
 
 }  // namespace
 }  // namespace tiltwing
+
+std::string loadAverage() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  char buf[64] = "unknown";
+  if (f) {
+    if (!std::fgets(buf, sizeof(buf), f)) std::snprintf(buf, sizeof(buf), "unknown");
+    std::fclose(f);
+  }
+  std::string s = buf;
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
 
 int main(int argc, char** argv) {
   using namespace tiltwing;
@@ -160,6 +241,7 @@ int main(int argc, char** argv) {
   setup.settings.progress = false;
   g = &setup;
   const double min_time = 3.0;  // seconds per benchmark: enough frames for a steady rate
+  benchmark::RegisterBenchmark("BareVsPipeline", BM_BareVsPipeline)->Iterations(16)->UseRealTime();
   benchmark::RegisterBenchmark("BareRenderRead", BM_BareRenderRead)->MinTime(min_time)->UseRealTime();
   benchmark::RegisterBenchmark("BuildScene", BM_BuildScene)->MinTime(1.0)->UseRealTime();
   benchmark::RegisterBenchmark("ComposeFrame", BM_ComposeFrame)->MinTime(min_time)->UseRealTime();
@@ -169,24 +251,28 @@ int main(int argc, char** argv) {
   Reporter rep;
   {
     GlContext gl;
-    std::printf("model %s; GL_RENDERER %s; %u hardware threads\n", model.c_str(), gl.renderer().c_str(),
-                std::thread::hardware_concurrency());
+    std::printf("model %s; GL_RENDERER %s; %u hardware threads; load average %s\n", model.c_str(),
+                gl.renderer().c_str(), std::thread::hardware_concurrency(), loadAverage().c_str());
   }
   const VideoSettings& s = setup.settings;
   std::printf("settings: %dx%d, %d fps, MSAA %dx, shadows off, reflections off, camera %s, x264 preset %s crf %d,"
               " strip charts %s, overlay %s\n", s.width, s.height, s.fps, s.samples, s.camera.c_str(),
               s.preset.c_str(), s.crf, s.strip_charts ? "on" : "off", s.overlay ? "on" : "off");
   benchmark::RunSpecifiedBenchmarks(&rep);
-  const double bare = rep.fps["BareRenderRead/min_time:3.000/real_time"];
-  double best = 0;
-  std::string best_name;
-  for (const auto& [name, f] : rep.fps) {
-    if (name.rfind("Pipeline", 0) == 0 && f > best) best = f, best_name = name;
-  }
-  if (bare > 0 && best > 0) {
-    std::printf("\nbare mjr_render+mjr_readPixels: %.1f fps\n", bare);
-    std::printf("end-to-end render+encode (%s): %.1f fps = %.0f%% of bare (target >= 85%% and >= 30 fps: %s)\n",
-                best_name.c_str(), best, 100 * best / bare, best >= 0.85 * bare && best >= 30 ? "met" : "MISSED");
+  if (!rep.paired.empty()) {
+    auto& p = rep.paired;
+    const double bare = p["bare_fps"];
+    std::printf("\nalternating batches of 12 frames, 16 rounds (same scene, same process):\n");
+    std::printf("  bare mjr_render + mjr_readPixels     : %5.1f fps  (%.1f ms CPU per frame, all threads)\n", bare,
+                p["bare_cpu_ms"]);
+    std::printf("  end-to-end, encode on render thread  : %5.1f fps  (%.1f ms CPU per frame) = %.0f%% of bare\n",
+                p["inline_fps"], p["inline_cpu_ms"], 100 * p["inline_fps"] / bare);
+    std::printf("  end-to-end, encode on second thread  : %5.1f fps  (%.1f ms CPU per frame) = %.0f%% of bare\n",
+                p["async_fps"], p["async_cpu_ms"], 100 * p["async_fps"] / bare);
+    const double best = std::max(p["inline_fps"], p["async_fps"]);
+    std::printf("  targets: pipeline >= 85%% of bare: %s;  pipeline >= 30 fps: %s\n",
+                best >= 0.85 * bare ? "met" : "MISSED", best >= 30 ? "met" : "MISSED");
+    std::printf("  load average at the end: %s\n", loadAverage().c_str());
   }
   benchmark::Shutdown();
   return 0;

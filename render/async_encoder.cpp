@@ -75,6 +75,12 @@ void AsyncVideoEncoder::run() {
   }
 }
 
+void AsyncVideoEncoder::drain() {
+  std::unique_lock<std::mutex> lock(mu_);
+  cv_.wait(lock, [this] { return (queue_.empty() && !busy_) || error_; });
+  rethrow();
+}
+
 void AsyncVideoEncoder::finish() {
   {
     std::unique_lock<std::mutex> lock(mu_);

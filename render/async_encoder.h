@@ -29,6 +29,8 @@ class AsyncVideoEncoder {
   std::uint8_t* acquire();
   /// Queues the buffer last returned by acquire() for encoding.
   void submit();
+  /// Waits until every submitted frame is encoded; rethrows errors.
+  void drain();
   /// Waits for the queue to drain, then finishes the file (rename into place); rethrows errors.
   void finish();
   int framesSubmitted() const { return submitted_; }

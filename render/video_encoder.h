@@ -21,8 +21,8 @@ struct VideoEncoderSettings {
   int fps = 30;                    // frames per second of playback
   std::string codec = "libx264";   // libavcodec encoder name
   int crf = 23;                    // x264 constant rate factor: 0 lossless .. 51 worst; 18-28 is usual
-  std::string preset = "veryfast"; // x264 speed/size trade-off (ultrafast .. veryslow)
-  int threads = 0;                 // encoder threads; 0 lets libavcodec choose
+  std::string preset = "ultrafast"; // x264 speed/size trade-off (ultrafast .. veryslow)
+  int threads = 1;                 // encoder threads; 1 leaves the other core to the renderer; 0 = auto
 };
 
 /// An MP4 being written. Frames appear in `path` only after finish() succeeds; destroyed

@@ -24,6 +24,7 @@ VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog&
   es.fps = s.fps;
   es.crf = s.crf;
   es.preset = s.preset;
+  es.threads = 1;  // the renderer's llvmpipe threads want the cores; one encoder thread keeps up
   const int n = frames.frameCount();
   ProgressBar bar("render " + path, n, s.progress ? stderr : nullptr);
   if (s.threaded_encode) {

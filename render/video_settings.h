@@ -22,7 +22,8 @@ struct VideoSettings {
   int fps = 30;                     // frames per second of playback, 1..120
   std::string camera = "side";      // side | chase | wide (alias: fixed)
   int crf = 23;                     // x264 quality: 0 lossless .. 51 worst (18 visually lossless)
-  std::string preset = "veryfast";  // x264 speed/size trade-off, ultrafast .. veryslow
+  std::string preset = "ultrafast"; // x264 speed/size: ultrafast costs ~4.6 ms a 720p frame here against
+                                    // veryfast's ~10.7 ms (files ~2.7x larger, ~3 Mbit/s at crf 23)
   int samples = 4;                  // multisample anti-aliasing; 0 = off
   double speed = 0;                 // playback speed factor (2 = twice real time); 0 = auto
   double auto_max_duration_s = 60;  // auto speed: smallest 1-1.5-2-3-4-5-6-8 factor keeping the video this short
