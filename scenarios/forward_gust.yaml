@@ -1,10 +1,11 @@
-# The forward transition with a vertical 1 - cosine gust of 5 m/s while the wing rotates (issue 3).
-# Planning sections: the same as scenarios/paper_forward.yaml (the practical forward.yaml did not exist
-# when this was written); wind does not change the plan, only the simulation.
+# scenarios/forward.yaml (the practical forward transition) with a vertical 1 - cosine gust of 5 m/s
+# while the wing rotates (issue 3). The planning sections are forward.yaml's, copied: wind does not
+# change the plan, only the simulation. Keep them in step with forward.yaml.
 name: forward_gust
 description: >
-  Forward transition 0.5 -> 40 m/s on a level 500 m path, simulated through a vertical "1 - cosine"
-  updraft of 5 m/s peaking 30 m after its edge at x = 100 m (mid transition, i_w about 45 deg).
+  The practical forward transition (0.5 -> 40 m/s, jerk-limited start, level 500 m path), simulated
+  through a vertical "1 - cosine" updraft of 5 m/s whose edge is at x = 40 m (mid rotation).
+
 aircraft: ../models/vahana.xml
 
 path:
@@ -28,6 +29,7 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
+  start_jerk_mps3: 0.25    # tilt-aware start: a(t) <= a_0 + 0.25 t (beyond the paper)
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -35,7 +37,7 @@ dc:
   alpha_fit_deg: [-30, 80] # inside the poles of T(tau, alpha) at -87.7 and 91.9 deg
   grid: [32, 32]           # lookup table nodes in V and tau
   weights: speed           # bilinear weights linear in V = sqrt(E) (NOTES.md)
-  mode: table              # the paper's lookup table
+  mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
   alpha_e_max_deg: 15      # |alpha_e| <= 15 deg: no near-stall operation
@@ -77,7 +79,8 @@ wind:                      # a list of components that add up: constant, one_min
   - model: one_minus_cosine
     amplitude_mps: 5       # peak gust speed
     gradient_length_m: 30  # H: from the gust edge to its peak (FAR 25.341 shape, 2H long)
-    start_m: 100           # x of the gust edge, fixed to the ground
+    start_m: 40            # x of the gust edge, fixed to the ground: met at t = 6 s, V = 15 m/s,
+                           # i_w = 30 deg, mid rotation; the peak is at x = 70 m
     direction_deg: 90      # from +x, positive up: a vertical updraft
   # - model: constant
   #   velocity_mps: [-3, 0]  # a 3 m/s headwind

@@ -92,9 +92,12 @@ Tracking simulated(const std::string& scenario, const std::string& plan_of, cons
 void expectCalmTracking(const std::string& name) {
   const Tracking t = simulated(name, name, "tvlqr");
   if (t.dir.empty()) return;
-  EXPECT_LE(t.get("max_alt_dev_m"), 2.0);
-  EXPECT_LE(t.get("max_speed_err_mps"), 1.0);
-  EXPECT_LE(std::abs(t.get("final_speed_err_mps")), 1.0);
+  // a plan that violates (1) cannot be flown exactly by any controller: name it when failing
+  const std::string why = "the plan's own RMS residual of (1) is " +
+                          std::to_string(t.get("plan_vdot_residual_rms_g")) + " g (sim/plan_consistency.h)";
+  EXPECT_LE(t.get("max_alt_dev_m"), 2.0) << why;
+  EXPECT_LE(t.get("max_speed_err_mps"), 1.0) << why;
+  EXPECT_LE(std::abs(t.get("final_speed_err_mps")), 1.0) << why;
   simulated(name, name, "open_loop");  // reported beside it
 }
 
@@ -113,10 +116,27 @@ TEST(ScenarioReplay, PaperBackwardTvlqrCalm) {
   expectCalmTracking("paper_backward");
 }
 
+// forward_gust is forward plus wind: its planning sections are forward.yaml's, so forward's plan is its
+std::string planningSections(const std::string& file) {
+  const std::string t = readFile(file);
+  const size_t a = t.find("\naircraft:"), b = t.find("# ---- simulation");
+  std::string s = t.substr(a, b == std::string::npos ? std::string::npos : b - a);
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+TEST(ScenarioReplay, ForwardGustPlansLikeForward) {
+  REQUIRE_SCENARIO("forward_gust");
+  REQUIRE_SCENARIO("forward");
+  EXPECT_EQ(planningSections(kScenarios + "forward_gust.yaml"), planningSections(kScenarios + "forward.yaml"))
+      << "keep forward_gust.yaml's planning sections in step with forward.yaml";
+}
+
 TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
   REQUIRE_SCENARIO("forward_gust");
-  const Tracking cl = simulated("forward_gust", "forward_gust", "tvlqr");
-  const Tracking ol = simulated("forward_gust", "forward_gust", "open_loop");
+  REQUIRE_SCENARIO("forward");
+  const Tracking cl = simulated("forward_gust", "forward", "tvlqr");
+  const Tracking ol = simulated("forward_gust", "forward", "open_loop");
   if (cl.dir.empty() || ol.dir.empty()) return;
   EXPECT_LE(cl.get("max_alt_dev_m"), 10.0);
   EXPECT_LT(cl.get("max_alt_dev_m"), 0.5 * ol.get("max_alt_dev_m"));
@@ -131,7 +151,8 @@ TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
 TEST(ScenarioReplay, PhysicalCheckOnARealPlan) {
   // acceptance 2 on the planner's plan: finite differences of sim.csv against (1)-(3)
   REQUIRE_SCENARIO("forward_gust");
-  const Tracking t = simulated("forward_gust", "forward_gust", "tvlqr");
+  REQUIRE_SCENARIO("forward");
+  const Tracking t = simulated("forward_gust", "forward", "tvlqr");
   if (t.dir.empty()) return;
   const ref::Residuals r = ref::physicsResiduals(readSimCsv(t.dir + "/sim.csv"), false);
   ref::printResiduals("forward_gust tvlqr", r);
