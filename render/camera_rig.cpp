@@ -36,7 +36,8 @@ CameraRig::CameraRig(CameraView view, const FlightExtent& extent, double aspect,
   if (view_ == CameraView::Chase) distance_ = kChaseDistance;
   if (view_ == CameraView::Wide) {
     // fit the whole flight with 8% margins, whichever of width and height binds
-    const double w = std::max(ext_.x_max - ext_.x_min, 10.0) * 1.16;
+    // the text overlay covers the left ~17% of the frame: frame the flight in the rest
+    const double w = std::max(ext_.x_max - ext_.x_min, 10.0) * 1.35;
     const double h = std::max(ext_.alt_max - ext_.alt_min, 5.0) * 1.3;
     distance_ = std::max(w / (2 * tan_half_fovy_ * aspect_), h / (2 * tan_half_fovy_));
   }
@@ -64,7 +65,7 @@ void CameraRig::aim(double x, double alt, mjvCamera* cam) {
       cam->elevation = -14;
       break;
     case CameraView::Wide:
-      lookat_[0] = 0.5 * (ext_.x_min + ext_.x_max);
+      lookat_[0] = 0.5 * (ext_.x_min + ext_.x_max) - 0.08 * std::max(ext_.x_max - ext_.x_min, 10.0);
       lookat_[1] = 0;
       lookat_[2] = 0.5 * (ext_.alt_min + ext_.alt_max);
       cam->azimuth = 90;

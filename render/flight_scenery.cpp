@@ -17,6 +17,13 @@ void setColor(mjvGeom* g, const float rgba[4], float emission) {
   g->reflectance = 0;
 }
 
+// smallest 1-2-5 multiple of `base` that is at least `min`
+double niceStep(double base, double min) {
+  double step = base;
+  for (int i = 0; step < min && i < 60; ++i) step = base * std::pow(10.0, i / 3) * (i % 3 == 0 ? 1 : i % 3 == 1 ? 2 : 5);
+  return step;
+}
+
 }  // namespace
 
 FlightScenery::FlightScenery(const Plan& plan, const FlightLog& log, const ScenerySettings& s) : s_(s) {
@@ -88,22 +95,22 @@ void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewW
     const double sz_lo = view.centre_z + k * (view.screen_z_lo - view.centre_z);
     const double sz_hi = view.centre_z + k * (view.screen_z_hi - view.centre_z);
     const double px = k * m_per_px;  // a pixel on the marker plane [m]
-    const double sp = std::max(s_.marker_spacing_m * std::ceil(60 * px / s_.marker_spacing_m), s_.marker_spacing_m);
+    // posts at least ~130 px apart, so their labels ("x 1200 m") never overlap
+    const double sp = niceStep(s_.marker_spacing_m, 130 * px);
     const double zb = z_min_ - 30, zt = z_max_ + 15;
     const double z_label = sz_lo + 0.04 * (sz_hi - sz_lo);
     for (double xm = std::ceil(std::min(x_lo, sx_lo) / sp) * sp; xm <= std::max(x_hi, sx_hi); xm += sp) {
       mjvGeom* g = r.addGeom();
       if (!g) break;
-      mjv_makeConnector(g, mjGEOM_LINE, 2, xm, y, zb, xm, y, zt);
+      mjv_makeConnector(g, mjGEOM_LINE, 2, xm, y, std::min(zb, z_label), xm, y, zt);
       setColor(g, kMarker, 1);
       mjvGeom* l = r.addGeom();
       if (!l) break;
       mjv_makeConnector(l, mjGEOM_LINE, 3, xm, y, z_label, xm, y, z_label + 10 * px);
       setColor(l, kPost, 1);
-      std::snprintf(l->label, sizeof(l->label), "x %.0f m", xm);
+      std::snprintf(l->label, sizeof(l->label), "x %.0f m", std::fabs(xm) < 1e-9 ? 0.0 : xm);
     }
-    const double asp = std::max(s_.altitude_spacing_m * std::ceil(40 * px / s_.altitude_spacing_m),
-                                s_.altitude_spacing_m);
+    const double asp = niceStep(s_.altitude_spacing_m, 45 * px);
     const double xl = sx_lo + 0.2 * (sx_hi - sx_lo);
     for (double z = std::ceil((z_min_ - 25) / asp) * asp; z <= zt; z += asp) {
       mjvGeom* g = r.addGeom();
@@ -116,7 +123,7 @@ void FlightScenery::addTo(SceneRenderer& r, double t, double thrust, const ViewW
       if (!l) break;
       mjv_makeConnector(l, mjGEOM_LINE, 3, xl, y, z, xl + 10 * px, y, z);
       setColor(l, kPost, 1);
-      std::snprintf(l->label, sizeof(l->label), "alt %+.0f m", z);
+      std::snprintf(l->label, sizeof(l->label), "alt %+.0f m", std::fabs(z) < 1e-9 ? 0.0 : z);  // no "-0"
     }
   }
   if (s_.tube) {
