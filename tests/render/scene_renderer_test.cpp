@@ -1,5 +1,6 @@
 // Headless rendering of the real model: frames are not blank and change when the aircraft moves.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "render/gl_context.h"
+#include "render/propellers.h"
 #include "render/scene_renderer.h"
 #include "sim/aircraft_loader.h"
 
@@ -90,6 +92,46 @@ TEST(GlContext, ReportsSoftwareRenderer) {
   GlContext gl;
   EXPECT_FALSE(gl.renderer().empty());
   EXPECT_NE(gl.version(), "unknown");
+}
+
+}  // namespace
+}  // namespace tiltwing
+
+namespace tiltwing {
+namespace {
+
+TEST(PropellerSpinner, TurnsThePropGeomsAboutTheThrustAxisFasterWithThrust) {
+  GlContext gl;
+  UniqueMjModel model = loadModel(kModel);
+  PropellerSpinner props(model.get(), 8855);
+  ASSERT_EQ(props.count(), 4) << "models/vahana.xml should have prop_0..prop_3";
+  SceneRendererOptions o;
+  o.width = 64;
+  o.height = 64;
+  SceneRenderer r(gl, model.get(), o);
+  r.setPose({0, 0, 0, 0.5});
+  r.updateScene();
+  const int prop = mj_name2id(r.model(), mjOBJ_GEOM, "prop_0");
+  auto find = [&]() -> mjvGeom* {
+    for (int i = 0; i < r.scene().ngeom; ++i) {
+      if (r.scene().geoms[i].objtype == mjOBJ_GEOM && r.scene().geoms[i].objid == prop) return &r.scene().geoms[i];
+    }
+    return nullptr;
+  };
+  ASSERT_NE(find(), nullptr);
+  float before[9];
+  std::copy(find()->mat, find()->mat + 9, before);
+  props.advance(8855, 1.0 / 30);
+  const double fast = props.angle();
+  props.apply(r.data(), &r.scene());
+  float moved = 0;
+  for (int k = 0; k < 9; ++k) moved = std::max(moved, std::fabs(find()->mat[k] - before[k]));
+  EXPECT_GT(moved, 0.1f);
+  // less thrust, slower blades
+  PropellerSpinner slow(model.get(), 8855);
+  slow.advance(500, 1.0 / 30);
+  EXPECT_LT(slow.angle(), fast);
+  EXPECT_LT(fast, M_PI / 2) << "more than a quarter turn per frame would alias backwards for two blades";
 }
 
 }  // namespace
