@@ -160,5 +160,23 @@ TEST(ScenarioReplay, PhysicalCheckOnARealPlan) {
   EXPECT_LT(r.iw_rms, 0.03);
 }
 
+TEST(ScenarioReplay, PhysicalCheckScriptAgrees) {
+  // scripts/check_sim_physics.py is the same check for users; it passes the real sim.csv and fails
+  // one whose thrust column was misread by 10%
+  REQUIRE_SCENARIO("forward_gust");
+  REQUIRE_SCENARIO("forward");
+  if (std::system("python3 -c 'import csv' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not available";
+  const Tracking t = simulated("forward_gust", "forward", "tvlqr");
+  if (t.dir.empty()) return;
+  const std::string script = "python3 '" + std::string(TILTWING_SOURCE_DIR) + "/scripts/check_sim_physics.py' ";
+  const std::string log = t.dir + ".check.log";
+  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/sim.csv'", log), 0) << readFile(log);
+  EXPECT_NE(readFile(log).find("physical check passed"), std::string::npos) << readFile(log);
+  SimLog l = readSimCsv(t.dir + "/sim.csv");
+  for (double& v : l.thrust) v *= 0.9;
+  writeSimCsv(l, t.dir + "/bad.csv");
+  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/bad.csv'", log), 1) << readFile(log);
+}
+
 }  // namespace
 }  // namespace tiltwing
