@@ -2,11 +2,13 @@
 // strip charts, readback, RGB->YUV, x264, mp4) beside bare mjr_render + mjr_readPixels of the
 // same scene, plus the stages in between so a miss can be located.
 //   render_bench [MODEL.xml [plan.csv sim.csv]] [--benchmark_* flags]
+//   env TILTWING_BENCH_SAMPLES=0|2|4, TILTWING_BENCH_PRESET=ultrafast|veryfast|... override the defaults
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -239,6 +241,9 @@ int main(int argc, char** argv) {
     setup.log = testing_flight::log(setup.plan);
   }
   setup.settings.progress = false;
+  // overrides for exploring the trade-offs (the headline numbers use the defaults)
+  if (const char* v = std::getenv("TILTWING_BENCH_SAMPLES")) setup.settings.samples = std::atoi(v);
+  if (const char* v = std::getenv("TILTWING_BENCH_PRESET")) setup.settings.preset = v;
   g = &setup;
   const double min_time = 3.0;  // seconds per benchmark: enough frames for a steady rate
   benchmark::RegisterBenchmark("BareVsPipeline", BM_BareVsPipeline)->Iterations(16)->UseRealTime();

@@ -10,8 +10,11 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
-SceneRendererOptions sceneOptions(const VideoSettings& s) {
-  validateVideoSettings(s);  // before anything is allocated
+SceneRendererOptions sceneOptions(const VideoSettings& s, const Plan& plan, const FlightLog& log) {
+  // before anything is allocated (the scenery below indexes both)
+  validateVideoSettings(s);
+  if (plan.size() < 2) throw RenderSettingsError("render: the plan has fewer than 2 points");
+  if (log.size() < 2) throw RenderSettingsError("render: the flight log has fewer than 2 rows");
   SceneRendererOptions o;
   o.width = s.width;
   o.height = s.height;
@@ -42,11 +45,9 @@ FrameComposer::FrameComposer(const GlContext& gl, const mjModel* model, const Pl
     : plan_(plan),
       log_(log),
       s_(settings),
-      renderer_(gl, model, sceneOptions(settings)),
+      renderer_(gl, model, sceneOptions(settings, plan, log)),
       scenery_(plan, log, settings.scenery),
       props_(model, thrustMax(model)) {
-  if (plan.size() < 2) throw RenderSettingsError("render: the plan has fewer than 2 points");
-  if (log.size() < 2) throw RenderSettingsError("render: the flight log has fewer than 2 rows");
   t0_ = log.t.front();
   t1_ = log.t.back();
   speed_ = playbackSpeed(s_, t1_ - t0_);

@@ -145,6 +145,7 @@ TEST(RenderVideo, BadSettingsAreRefusedBeforeAnyOutput) {
   VideoSettings q = small();
   q.crf = 99;
   EXPECT_NE(message(q).find("render.crf"), std::string::npos);
+  EXPECT_THROW(renderVideo(model.get(), plan, FlightLog{}, small(), path), RenderSettingsError);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
