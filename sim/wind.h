@@ -41,11 +41,13 @@ std::string describeWind(const WindSettings& w);
 /// 1 - cosine gust speed at penetration p [m] for amplitude a [m/s] and gradient length h [m].
 double oneMinusCosineGust(double penetration, double amplitude, double gradient_length);
 
-/// Dryden scales at height h [m] for wind speed w20 [m/s] at 20 ft (MIL-F-8785C low altitude).
+/// Dryden intensities and scale lengths.
 struct DrydenScales {
   double sigma_u = 0, sigma_w = 0;    // intensities [m/s]
   double length_u = 0, length_w = 0;  // scale lengths [m]
 };
+
+/// Dryden scales at height h [m] for wind speed w20 [m/s] at 20 ft (MIL-F-8785C low altitude).
 DrydenScales drydenLowAltitude(double height_m, double w20_mps);
 
 /// Dryden turbulence generator: u with 1/(1 + tau_u s), w with (1 + sqrt3 tau_w s)/(1 + tau_w s)^2,
