@@ -85,9 +85,22 @@ void setLines(mjvFigure* f, const std::vector<Line>& lines, double min_yspan, in
   for (size_t n = 0; n < lines.size() && n < static_cast<size_t>(mjMAXLINE); ++n) {
     const Line& l = lines[n];
     const size_t cnt = std::min(l.x.size(), l.y.size());
-    const size_t m = std::min(cnt, static_cast<size_t>(mjMAXLINEPNT));
+    // long lines: points at least 1/600 of the x span apart (sub-pixel segments of a wide line
+    // break into dots under llvmpipe's multisampling); short ones (markers, arrows) as given
+    std::vector<size_t> keep;
+    if (cnt > 700) {
+      const double step = (l.x[cnt - 1] - l.x[0]) / 600;
+      keep.push_back(0);
+      for (size_t i = 1; i + 1 < cnt; ++i) {
+        if (std::fabs(l.x[i] - l.x[keep.back()]) >= std::fabs(step) && keep.size() < 900) keep.push_back(i);
+      }
+      keep.push_back(cnt - 1);
+    } else {
+      for (size_t i = 0; i < std::min(cnt, static_cast<size_t>(mjMAXLINEPNT)); ++i) keep.push_back(i);
+    }
+    const size_t m = keep.size();
     for (size_t i = 0; i < m; ++i) {
-      const size_t j = m <= 1 ? 0 : i * (cnt - 1) / (m - 1);
+      const size_t j = keep[i];
       f->linedata[n][2 * i] = static_cast<float>(l.x[j]);
       f->linedata[n][2 * i + 1] = static_cast<float>(l.y[j]);
       if (std::isfinite(l.x[j]) && std::isfinite(l.y[j])) {

@@ -11,12 +11,17 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
-// evenly thinned indices so a line fits mjvFigure's fixed point budget
-std::vector<size_t> thin(size_t n, size_t budget) {
+// indices of points at least span/budget apart in time (plans are dense in time where the
+// speed is high), so a line fits mjvFigure's point budget without sub-pixel segments
+std::vector<size_t> thin(const std::vector<double>& t, size_t budget) {
   std::vector<size_t> idx;
-  if (n == 0) return idx;
-  const size_t m = std::min(n, budget);
-  for (size_t i = 0; i < m; ++i) idx.push_back(m == 1 ? 0 : i * (n - 1) / (m - 1));
+  if (t.empty()) return idx;
+  const double step = (t.back() - t.front()) / static_cast<double>(budget);
+  idx.push_back(0);
+  for (size_t i = 1; i + 1 < t.size(); ++i) {
+    if (t[i] - t[idx.back()] >= step && idx.size() + 1 < budget) idx.push_back(i);
+  }
+  if (t.size() > 1) idx.push_back(t.size() - 1);
   return idx;
 }
 
@@ -51,9 +56,11 @@ void valueRange(const std::vector<float>& a, const std::vector<float>& b, double
 
 StripCharts::StripCharts(const Plan& plan, const FlightLog& log) {
   const char* titles[3] = {"V [m/s]", "altitude [m]", "i_w [deg]"};
-  const size_t budget = mjMAXLINEPNT - 2;  // room for the interpolated point at the cursor
-  const auto pidx = thin(plan.size(), budget);
-  const auto sidx = thin(log.size(), budget);
+  // about 2 px per segment on a ~400 px chart: wide lines made of sub-pixel segments break
+  // into dots under llvmpipe's multisampling
+  const size_t budget = 240;
+  const auto pidx = thin(plan.t, budget);
+  const auto sidx = thin(log.t, budget);
   for (int c = 0; c < 3; ++c) {
     Series s;
     for (size_t i : pidx) {
