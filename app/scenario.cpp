@@ -65,6 +65,7 @@ void readMesh(YamlMap m, MeshSettings* s) {
   if (m.has("steps") && m.has("step_m")) m.fail("step_m", "give either 'steps' or 'step_m', not both");
   s->graded = m.boolean("graded", s->graded);
   s->grade_factor = m.number("grade_factor", s->grade_factor, 1e-3, 10);
+  s->grade_energy_factor = m.number("grade_energy_factor", s->grade_energy_factor, 1e-4, 10);
   s->max_points = m.integer("max_points", s->max_points, 3, 10000000);
   m.finish();
 }
@@ -118,6 +119,7 @@ void readDc(YamlMap m, DcSettings* s) {
 void readTube(YamlMap m, TubeSettings* s) {
   s->alpha_e_max = m.number("alpha_e_max_deg", s->alpha_e_max / kDeg, 0.1, 90) * kDeg;
   s->thrust_limit = m.boolean("thrust_limit", s->thrust_limit);
+  s->exact_tilt_step = m.string("tilt_step", "paper", {"paper", "exact"}) == "exact";
   s->refit_half_width = m.number("refit_half_width_deg", s->refit_half_width / kDeg, 0.01, 90) * kDeg;
   if (m.has("iw_final_deg")) {
     s->has_iw_final = true;
@@ -133,6 +135,7 @@ void readLoop(YamlMap m, LoopSettings* s) {
   s->outer_max_iter = static_cast<int>(m.integer("outer_max_iter", s->outer_max_iter, 1, 1000));
   s->inner_max_iter = static_cast<int>(m.integer("inner_max_iter", s->inner_max_iter, 1, 1000));
   s->eps_outer = m.number("eps_deg", s->eps_outer / kDeg, 0, 90) * kDeg;
+  s->update_energy = m.boolean("update_energy", s->update_energy);
   s->eps_tube = m.number("tube_eps_deg", s->eps_tube / kDeg, 0, 90) * kDeg;
   s->lqr_q_iw = m.number("guess_q_iw", s->lqr_q_iw, 1e-9, 1e9);
   s->lqr_q_rate = m.number("guess_q_rate", s->lqr_q_rate, 1e-9, 1e9);

@@ -141,7 +141,7 @@ TrimResult trimAngles(const std::function<double(int, double)>& f, const std::ve
 }
 
 TiltTracker designTiltTracker(const AircraftParams& p, const std::vector<double>& delta, const std::vector<double>& energy,
-                              const std::vector<double>& iw_ref, double q_iw, double q_rate) {
+                              const std::vector<double>& iw_ref, double q_iw, double q_rate, bool exact_step) {
   const size_t n = delta.size();
   TiltTracker t;
   t.iw_ref = iw_ref;
@@ -152,7 +152,8 @@ TiltTracker designTiltTracker(const AircraftParams& p, const std::vector<double>
   t.k_iw.assign(n, 0.0);
   t.k_zeta.assign(n, 0.0);
   for (size_t k = 0; k < n; ++k) {
-    const double a = tiltRateDecay(energy[k], energy[k + 1]), b = tiltTorqueGain(p, energy[k], delta[k]);
+    const double a = tiltRateDecay(energy[k], energy[k + 1], exact_step);
+    const double b = tiltTorqueGain(p, energy[k], energy[k + 1], delta[k], exact_step);
     t.m_ff[k] = (t.zeta_ref[k + 1] - a * t.zeta_ref[k]) / b;
   }
   // stage cost dt_k [q_iw (e_i/1deg)^2 + q_rate (V e_zeta / 1deg/s)^2 + (M/M_bar)^2]: time-weighted so the
@@ -167,8 +168,8 @@ TiltTracker designTiltTracker(const AircraftParams& p, const std::vector<double>
   for (size_t kk = n; kk-- > 0;) {
     const double v = std::sqrt(energy[kk]), dt = delta[kk] / v;
     Eigen::Matrix2d a;
-    a << 1, delta[kk], 0, tiltRateDecay(energy[kk], energy[kk + 1]);
-    const Eigen::Vector2d b(0, tiltTorqueGain(p, energy[kk], delta[kk]));
+    a << 1, delta[kk], 0, tiltRateDecay(energy[kk], energy[kk + 1], exact_step);
+    const Eigen::Vector2d b(0, tiltTorqueGain(p, energy[kk], energy[kk + 1], delta[kk], exact_step));
     const Eigen::Matrix2d q = dt * Eigen::Vector2d(q_iw / (deg * deg), q_rate * v * v / (deg * deg)).asDiagonal().toDenseMatrix();
     const double r = dt / (mbar * mbar);
     const double s = r + b.dot(pm * b);

@@ -36,7 +36,8 @@ struct TiltTracker {
 
 /// Designs the tracker for reference i_ref (N+1) on steps delta (N) with energies E (N+1).
 /// q_iw and q_rate weight the angle [rad] and rate [rad/s] errors against torque / M_bar.
+/// `exact_step` selects the discretisation of (31) (see tiltRateDecay).
 TiltTracker designTiltTracker(const AircraftParams& p, const std::vector<double>& delta, const std::vector<double>& energy,
-                              const std::vector<double>& iw_ref, double q_iw, double q_rate);
+                              const std::vector<double>& iw_ref, double q_iw, double q_rate, bool exact_step = false);
 
 }  // namespace tiltwing

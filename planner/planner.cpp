@@ -283,7 +283,7 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       const double slope = std::fabs(normalForceSlope(p, coarse_alpha[j], e, coarse_tau[j]));
       double d = d_uni;
       if (slope > 0) d = std::min(d, c * p.mass * e / slope);
-      d = std::min(d, c * e / std::max(std::fabs(p.accel_max), std::fabs(p.accel_min)));
+      d = std::min(d, s.mesh.grade_energy_factor * e / std::max(std::fabs(p.accel_max), std::fabs(p.accel_min)));
       return d;
     };
     try {
@@ -322,6 +322,7 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
   TubeSolution sol;
   std::vector<double> tube_lo, tube_hi;
   const double mg = p.mass * p.gravity;
+  const bool exact_tilt = s.tube.exact_tilt_step;
   bool converged_outer = false;
   for (int outer = 1; outer <= s.loop.outer_max_iter; ++outer) {
     res.outer_iterations = outer;
@@ -378,7 +379,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     for (size_t k = 0; k < n; ++k) iw_ref[k] = std::clamp(trim.alpha[k] + gstar[k], p.iw_min, p.iw_max);
     iw_ref[n] = iw_ref[n - 1];
     iw_ref[0] = bc.iw0;
-    const TiltTracker tracker = designTiltTracker(p, ps.delta, guess.energy, iw_ref, s.loop.lqr_q_iw, s.loop.lqr_q_rate);
+    const TiltTracker tracker =
+        designTiltTracker(p, ps.delta, guess.energy, iw_ref, s.loop.lqr_q_iw, s.loop.lqr_q_rate, exact_tilt);
     guess.iw.assign(n + 1, bc.iw0);
     guess.zeta.assign(n + 1, zeta0);
     guess.gamma.assign(n + 1, bc.gamma0);
@@ -388,8 +390,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       const double m = std::clamp(tracker.m_ff[k] - tracker.k_iw[k] * e_i - tracker.k_zeta[k] * e_z, p.torque_min,
                                   p.torque_max);
       guess.torque[k] = m;
-      guess.zeta[k + 1] = tiltRateDecay(guess.energy[k], guess.energy[k + 1]) * guess.zeta[k] +
-                          tiltTorqueGain(p, guess.energy[k], ps.delta[k]) * m;
+      guess.zeta[k + 1] = tiltRateDecay(guess.energy[k], guess.energy[k + 1], exact_tilt) * guess.zeta[k] +
+                          tiltTorqueGain(p, guess.energy[k], guess.energy[k + 1], ps.delta[k], exact_tilt) * m;
       guess.iw[k + 1] = guess.iw[k] + ps.delta[k] * guess.zeta[k];
       const double a = guess.iw[k] - guess.gamma[k];
       guess.gamma[k + 1] = std::clamp(gammaStep(p, guess.gamma[k], ps.delta[k], guess.energy[k], fk(static_cast<int>(k), a)),
@@ -472,8 +474,9 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       guess.gamma[0] = bc.gamma0;
       std::vector<double> energy_new = guess.energy;
       for (size_t k = 0; k < n; ++k) {
-        guess.zeta[k + 1] = tiltRateDecay(guess.energy[k], guess.energy[k + 1]) * guess.zeta[k] +
-                            tiltTorqueGain(p, guess.energy[k], ps.delta[k]) * guess.torque[k];
+        guess.zeta[k + 1] = tiltRateDecay(guess.energy[k], guess.energy[k + 1], exact_tilt) * guess.zeta[k] +
+                            tiltTorqueGain(p, guess.energy[k], guess.energy[k + 1], ps.delta[k], exact_tilt) *
+                                guess.torque[k];
         guess.iw[k + 1] = guess.iw[k] + ps.delta[k] * guess.zeta[k];
         const double a = guess.iw[k] - guess.gamma[k];
         guess.gamma[k + 1] = std::clamp(gammaStep(p, guess.gamma[k], ps.delta[k], guess.energy[k], fk(static_cast<int>(k), a)),

@@ -38,7 +38,9 @@ struct MeshSettings {
   long steps = 1000;               // N of the uniform mesh (ignored if step_m > 0)
   double step_m = 0;               // uniform step [m]; 0: length / steps
   bool graded = true;              // refine where the P1 speed is low (NOTES.md: low-speed stiffness)
-  double grade_factor = 0.5;       // c in delta_k <= c min(m E_k / |f'_k|, E_k / a_max)
+  double grade_factor = 0.5;       // c in delta_k <= c m E_k / |f'_k| (NOTES.md: the stiffness of the gamma step)
+  double grade_energy_factor = 0.05;  // c_E in delta_k <= c_E E_k / a_max: |Delta E / E| <= 2 c_E per step keeps
+                                   // the O((Delta E / E)^2) error of (31) small (NOTES.md used 0.5)
   long max_points = 200000;        // guard against a runaway graded mesh
 };
 

@@ -202,8 +202,8 @@ bool TubeNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, I
   const double mg = p_.mass * p_.gravity;
   for (int k = 0; k < n_; ++k) {
     const int r = kRowsPerStep * k;
-    const double dec = tiltRateDecay(prob_.energy[k], prob_.energy[k + 1]);
-    const double b = tiltTorqueGain(p_, prob_.energy[k], prob_.delta[k]) * m_scale_;
+    const double dec = tiltRateDecay(prob_.energy[k], prob_.energy[k + 1], s_.exact_tilt_step);
+    const double b = tiltTorqueGain(p_, prob_.energy[k], prob_.energy[k + 1], prob_.delta[k], s_.exact_tilt_step) * m_scale_;
     const double i = x[iw(k)], al = x[aLo(k)], ah = x[aHi(k)];
     const double i1 = x[iw(k + 1)];
     const Quadratic& qg = prob_.g[k];
@@ -243,8 +243,8 @@ bool TubeNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Inde
       put(r + 7, theta(k)); put(r + 7, iw(k)); put(r + 7, aHi(k));
       continue;
     }
-    const double dec = tiltRateDecay(prob_.energy[k], prob_.energy[k + 1]);
-    const double b = tiltTorqueGain(p_, prob_.energy[k], prob_.delta[k]) * m_scale_;
+    const double dec = tiltRateDecay(prob_.energy[k], prob_.energy[k + 1], s_.exact_tilt_step);
+    const double b = tiltTorqueGain(p_, prob_.energy[k], prob_.energy[k + 1], prob_.delta[k], s_.exact_tilt_step) * m_scale_;
     const double i = x[iw(k)], al = x[aLo(k)], ah = x[aHi(k)];
     const Quadratic& qg = prob_.g[k];
     const Quadratic& qh = prob_.h[k];

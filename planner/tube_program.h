@@ -18,6 +18,8 @@ struct TubeSettings {
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // IPOPT iterations per solve
   double tol = 1e-9;                     // IPOPT tolerance (scaled problem)
+  bool exact_tilt_step = false;          // integrate (16) exactly over a step instead of (31)'s expansion
+                                         // (beyond the paper; see tiltRateDecay)
   bool warm_start = true;                // start each inner P2 iteration from the previous primal-dual point
   bool has_iw_final = false;             // impose i_w(s_f) = iw_final
   double iw_final = 0;                   // [rad]

@@ -15,7 +15,8 @@ path:
 mesh:
   steps: 1000
   graded: true
-  grade_factor: 0.5
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
 
 boundary:                  # Table II, backward
   V0_mps: 40
@@ -42,6 +43,7 @@ dc:
 tube:
   alpha_e_max_deg: 15
   thrust_limit: true
+  tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5
 
 planner:

@@ -13,7 +13,8 @@ path:
 mesh:
   steps: 1000              # N of the uniform mesh
   graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
-  grade_factor: 0.5        # delta_k <= 0.5 min(m E_k / |f'_k|, E_k / a_max)
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
 
 boundary:                  # Table II, forward
   V0_mps: 0.5

@@ -1,4 +1,5 @@
 add_executable(app_tests
+  plan_scenarios_test.cpp
   scenario_test.cpp
 )
 target_link_libraries(app_tests PRIVATE tiltwing_app GTest::gtest_main)
