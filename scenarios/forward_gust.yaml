@@ -1,10 +1,12 @@
 # scenarios/forward.yaml (the practical forward transition) with a vertical 1 - cosine gust of 5 m/s
-# while the wing rotates (issue 3). The planning sections are forward.yaml's, copied: wind does not
+# while the wing rotates (issue 3). It blows down, towards the ground, the case that matters at
+# transition height; an updraft partly cancels the open-loop replay's own sink on this plan (open loop
+# 5.9 m from the planned altitude with an updraft, 9.5 m in calm air, 17.8 m with this downdraft). The planning sections are forward.yaml's, copied: wind does not
 # change the plan, only the simulation. Keep them in step with forward.yaml.
 name: forward_gust
 description: >
   The practical forward transition (0.5 -> 40 m/s, jerk-limited start, level 500 m path), simulated
-  through a vertical "1 - cosine" updraft of 5 m/s whose edge is at x = 40 m (mid rotation).
+  through a vertical "1 - cosine" downdraft of 5 m/s whose edge is at x = 40 m (mid rotation).
 
 aircraft: ../models/vahana.xml
 
@@ -15,7 +17,8 @@ path:
 mesh:
   steps: 1000              # N of the uniform mesh
   graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
-  grade_factor: 0.5        # delta_k <= 0.5 min(m E_k / |f'_k|, E_k / a_max)
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
 
 boundary:                  # Table II, forward
   V0_mps: 0.5
@@ -29,7 +32,7 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
-  start_jerk_mps3: 0.25    # tilt-aware start: a(t) <= a_0 + 0.25 t (beyond the paper)
+  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -40,8 +43,9 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 15      # |alpha_e| <= 15 deg: no near-stall operation
+  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
 
 planner:
@@ -64,9 +68,9 @@ controller:
   rate_hz: 100             # commands held between ticks (zero-order hold)
   linearise_every: 5       # mjd_transitionFD every 5 ticks (20 Hz), A and B linear in between
   weights:                 # Bryson's rule: the largest acceptable size of each term
-    along_m: 5             #   along-path position error
-    cross_m: 0.5           #   cross-track position error (altitude on this level path)
-    speed_mps: 0.5         #   speed error
+    along_m: 20            #   along-path position error
+    cross_m: 1             #   cross-track position error (altitude on this level path)
+    speed_mps: 0.25        #   speed error
     normal_speed_mps: 0.5  #   flight-path angle error as V (gamma - gamma_ref)
     iw_deg: 2              #   tiltwing angle error
     iw_rate_dps: 2         #   tilt-rate error
@@ -79,9 +83,9 @@ wind:                      # a list of components that add up: constant, one_min
   - model: one_minus_cosine
     amplitude_mps: 5       # peak gust speed
     gradient_length_m: 30  # H: from the gust edge to its peak (FAR 25.341 shape, 2H long)
-    start_m: 40            # x of the gust edge, fixed to the ground: met at t = 6 s, V = 15 m/s,
+    start_m: 40            # x of the gust edge, fixed to the ground: met at t = 6.3 s, V = 13 m/s,
                            # i_w = 30 deg, mid rotation; the peak is at x = 70 m
-    direction_deg: 90      # from +x, positive up: a vertical updraft
+    direction_deg: -90     # from +x, positive up: -90 is a vertical downdraft
   # - model: constant
   #   velocity_mps: [-3, 0]  # a 3 m/s headwind
   # - model: dryden          # MIL-F-8785C low altitude

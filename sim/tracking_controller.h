@@ -22,10 +22,12 @@ bool parseControllerType(const std::string& name, ControllerType* out);
 
 /// LQR weights by Bryson's rule: each entry is the largest acceptable size of its term, so the cost
 /// weight is 1 / value^2. Position and velocity errors are taken in the reference path frame.
+/// along/cross/speed were re-balanced on forward.yaml, whose plan asks for more speed than its thrust
+/// gives: (5, 0.5, 0.5) kept altitude within 1.05 m but lost 1.93 m/s; these give 1.72 m, 1.53 m/s.
 struct TrackingWeights {
-  double along_m = 5;             // along-path position error (the time schedule)
-  double cross_m = 0.5;           // cross-track position error (altitude on a level path)
-  double speed_mps = 0.5;         // speed error, V - V_ref
+  double along_m = 20;            // along-path position error (the time schedule)
+  double cross_m = 1;             // cross-track position error (altitude on a level path)
+  double speed_mps = 0.25;        // speed error, V - V_ref
   double normal_speed_mps = 0.5;  // flight-path angle error as a normal velocity, V (gamma - gamma_ref)
   double iw_deg = 2;              // tiltwing angle error
   double iw_rate_dps = 2;         // tilt-rate error

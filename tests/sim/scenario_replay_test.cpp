@@ -144,8 +144,47 @@ TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
   // the gust was met: 5 m/s vertical at its peak
   const SimLog log = readSimCsv(cl.dir + "/sim.csv");
   double peak = 0;
-  for (double w : log.wind_z) peak = std::max(peak, w);
+  for (double w : log.wind_z) peak = std::max(peak, std::abs(w));
   EXPECT_NEAR(peak, 5, 0.05);
+}
+
+TEST(ScenarioReplay, ForwardUpdraftTvlqrBeatsOpenLoop) {
+  // the same gust blowing up: it partly cancels the open-loop replay's own sink, so only the weaker
+  // claim holds, tvlqr closer to the plan than open loop (reported beside the downdraft)
+  REQUIRE_SCENARIO("forward_gust");
+  REQUIRE_SCENARIO("forward");
+  std::string text = readFile(kScenarios + "forward_gust.yaml");
+  const std::string key = "direction_deg: -90";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "direction_deg: 90 ");
+  const std::string aircraft = "aircraft: ../models/";
+  ASSERT_NE(text.find(aircraft), std::string::npos);
+  text.replace(text.find(aircraft), aircraft.size(), "aircraft: " + std::string(TILTWING_SOURCE_DIR) + "/models/");
+  const std::string file = ::testing::TempDir() + "forward_updraft.yaml";
+  std::ofstream(file) << text;
+  std::string why;
+  const std::string plan_dir = planned("forward", &why);
+  ASSERT_FALSE(plan_dir.empty()) << why;
+  double alt[2] = {0, 0}, path[2] = {0, 0};
+  const char* controllers[2] = {"tvlqr", "open_loop"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string dir = ::testing::TempDir() + "replay_updraft_" + controllers[i];
+    const std::string log = dir + ".log";
+    ASSERT_EQ(runQuiet(kBinary + " sim '" + file + "' --plan '" + plan_dir + "/plan.csv' --out '" + dir +
+                           "' --controller " + controllers[i],
+                       log),
+              0)
+        << readFile(log);
+    std::ifstream in(dir + "/summary.json");
+    const nlohmann::json t = nlohmann::json::parse(in)["tracking"];
+    alt[i] = t["max_alt_dev_m"].get<double>();
+    path[i] = t["rms_path_dev_m"].get<double>();
+    std::printf("forward updraft %-9s max alt dev %7.3f m, rms path dev %7.3f m, max speed err %6.3f m/s\n",
+                controllers[i], alt[i], path[i], t["max_speed_err_mps"].get<double>());
+  }
+  EXPECT_LE(alt[0], 10.0);
+  EXPECT_LT(alt[0], alt[1]);
+  EXPECT_LT(path[0], path[1]);
 }
 
 TEST(ScenarioReplay, PhysicalCheckOnARealPlan) {
