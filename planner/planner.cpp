@@ -166,9 +166,9 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     (void)ps;
     return (tau0 - energyCoefficient(p, gam_rate[0], s.p1.drag_device) * e0 - gravityTerm(p, gam[0])) / p.mass;
   };
-  // t_prev (N+1, or null): times of a previous profile, for the tilt-aware start's bounds
+  // `ramp`: add the tilt-aware start's acceleration envelope
   auto solveP1 = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate,
-                     const std::vector<double>* t_prev) {
+                     bool ramp) {
     SpeedProfileProblem prob;
     prob.delta = ps.delta;
     prob.gamma = gam;
@@ -197,17 +197,28 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       prob.fixed_tau_index = {0, 1};
       prob.fixed_tau_value = {tau0, tau1};
     }
-    if (t_prev && s.p1.start_jerk > 0) {
-      // tilt-aware start: |a(t) - a_0| <= j t, with t from the previous profile (a fixed point)
+    if (ramp) {
+      // tilt-aware start: the envelope a constant-jerk ramp from the trim acceleration a_0 reaches at each s,
+      // a(s) = a_0 + j t(s) with s = V0 t + a_0 t^2/2 + j t^3/6 (for braking, a_0 - j t and -j t^3/6).
+      // P1 rides it while it binds, which makes the plan's start exactly that ramp
       double a0 = trimAccel0(ps, gam, gam_rate);
       if (!std::isfinite(a0)) a0 = 0;
+      const double j = s.p1.start_jerk, sign = a0 >= 0 ? 1 : -1, v0 = bc.v0;
       const size_t nn = ps.delta.size();
-      prob.accel_hi.resize(nn);
-      prob.accel_lo.resize(nn);
+      prob.accel_hi.assign(nn, p.accel_max);
+      prob.accel_lo.assign(nn, p.accel_min);
+      auto dist = [&](double t) { return v0 * t + 0.5 * a0 * t * t + sign * j * t * t * t / 6; };
+      const double t_end = (sign > 0 ? p.accel_max - a0 : a0 - p.accel_min) / j;  // the ramp reaches the limit
       for (size_t k = 0; k < nn; ++k) {
-        const double tk = (*t_prev)[k];
-        prob.accel_hi[k] = std::min(p.accel_max, std::max(a0, 0.0) + s.p1.start_jerk * tk);
-        prob.accel_lo[k] = std::max(p.accel_min, std::min(a0, 0.0) - s.p1.start_jerk * tk);
+        double lo = 0, hi = t_end;
+        if (dist(hi) <= ps.s[k]) continue;  // past the ramp: the aircraft's limits
+        for (int it = 0; it < 80; ++it) {
+          const double m = 0.5 * (lo + hi);
+          (dist(m) < ps.s[k] ? lo : hi) = m;
+        }
+        const double t = 0.5 * (lo + hi);
+        if (sign > 0) prob.accel_hi[k] = std::max(0.0, a0 + j * t);
+        else prob.accel_lo[k] = std::min(0.0, a0 - j * t);
       }
     }
     // physically impossible data (e.g. a path too short for the acceleration limit) comes back as an
@@ -218,28 +229,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       throw PlannerInputError(e.what());
     }
   };
-  auto profileTimes = [](const std::vector<double>& delta, const std::vector<double>& energy) {
-    std::vector<double> t(energy.size(), 0.0);
-    for (size_t k = 0; k + 1 < energy.size(); ++k) t[k + 1] = t[k] + delta[k] / std::sqrt(std::max(energy[k], 1e-12));
-    return t;
-  };
-  // P1, and with the tilt-aware start the fixed point of its time-dependent bounds
   auto solveP1Full = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate) {
-    SpeedProfileResult r = solveP1(ps, gam, gam_rate, nullptr);
-    if (!(s.p1.start_jerk > 0)) return r;
-    std::vector<double> t = profileTimes(ps.delta, r.energy);
-    for (int it = 0; it < 8 && usable(r.status); ++it) {
-      SpeedProfileResult r2 = solveP1(ps, gam, gam_rate, &t);
-      if (!usable(r2.status)) return r2;
-      const std::vector<double> t2 = profileTimes(ps.delta, r2.energy);
-      double change = 0;
-      for (size_t k = 0; k < t.size(); ++k) change = std::max(change, std::fabs(t2[k] - t[k]));
-      // average the times: the map t -> t' overshoots (slower bounds give later times give looser bounds)
-      for (size_t k = 0; k < t.size(); ++k) t[k] = 0.5 * (t[k] + t2[k]);
-      r = std::move(r2);
-      if (change < 0.01) break;  // [s]: far below the time scale of the ramp
-    }
-    return r;
+    return solveP1(ps, gam, gam_rate, s.p1.start_jerk > 0);
   };
 
   std::vector<double> mesh = uniformMesh(length, steps);

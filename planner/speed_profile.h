@@ -19,8 +19,9 @@ struct SpeedProfileSettings {
   Solver solver = Solver::Auto; // Auto: CLP for w_t = 0, IPOPT otherwise
   int max_iter = 3000;          // IPOPT iteration limit
   double tol = 1e-9;            // IPOPT tolerance
-  double start_jerk = 0;        // tilt-aware start (beyond the paper; 0 = off, the paper): |a(t)| may grow from the
-                                // initial trim acceleration a_0 by at most this rate, a_hi(t) = a_0 + j t [m/s^3]
+  double start_jerk = 0;        // tilt-aware start (beyond the paper; 0 = off, the paper): the acceleration limit at s
+                                // is what a constant-jerk ramp a_0 + j t from the initial trim acceleration a_0 has
+                                // reached there (planner.cpp); P1 rides it while it binds [m/s^3]
 };
 
 /// Data of one P1 instance on a mesh of N steps.

@@ -381,6 +381,9 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
   opt->SetStringValue("linear_solver", "mumps");
   // AMD ordering: the KKT matrix is banded along the path; measured 2x faster than the automatic choice
   opt->SetIntegerValue("mumps_pivot_order", 0);
+  // MUMPS allocates workspace per factorisation; IPOPT's default of 1000% extra spent 10% of the time in
+  // page faults (perf)
+  opt->SetIntegerValue("mumps_mem_percent", 5);
   // monotone barrier: 54 iterations against 134 for the adaptive strategy on paper_forward
   opt->SetStringValue("mu_strategy", "monotone");
   opt->SetNumericValue("tol", s.tol);

@@ -17,7 +17,9 @@ struct TubeSettings {
   bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // IPOPT iterations per solve
-  double tol = 1e-9;                     // IPOPT tolerance (scaled problem)
+  double tol = 1e-6;                     // IPOPT's overall tolerance, scaled (feasibility is held to 1e-10 rad
+                                         // apart): tubes and excursions agree with 1e-9 to all digits, in a third of the
+                                         // iterations when warm started
   bool exact_tilt_step = false;          // integrate (16) exactly over a step instead of (31)'s expansion
                                          // (beyond the paper; see tiltRateDecay)
   bool warm_start = true;                // start each inner P2 iteration from the previous primal-dual point
