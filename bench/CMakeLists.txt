@@ -9,3 +9,8 @@ target_compile_definitions(render_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_S
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE tiltwing_sim)
 target_compile_definitions(sim_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# planner: Algorithm 1's stage times for N = 250 ... 8000 (the scaling table of the planner issue)
+add_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE tiltwing_app)
+target_compile_definitions(planner_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

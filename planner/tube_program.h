@@ -17,9 +17,10 @@ struct TubeSettings {
   bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // IPOPT iterations per solve
-  double tol = 1e-6;                     // IPOPT's overall tolerance, scaled (feasibility is held to 1e-10 rad
-                                         // apart): tubes and excursions agree with 1e-9 to all digits, in a third of the
-                                         // iterations when warm started
+  double tol = 1e-4;                     // IPOPT's overall (optimality) tolerance on the scaled problem, where 1 is a
+                                         // 1-degree deviation along the whole path; feasibility is held to 1e-10 rad
+                                         // apart. Tubes, climbs and excursions agree with 1e-9 to the digits reported,
+                                         // in 28 instead of 79 IPOPT iterations on paper_forward
   bool exact_tilt_step = false;          // integrate (16) exactly over a step instead of (31)'s expansion
                                          // (beyond the paper; see tiltRateDecay)
   bool warm_start = true;                // start each inner P2 iteration from the previous primal-dual point
