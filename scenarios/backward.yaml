@@ -47,7 +47,7 @@ tube:
   refit_half_width_deg: 5
 
 planner:
-  outer_max_iter: 4        # NOTES.md: the outer loop met epsilon = 1 deg at its second iteration
+  outer_max_iter: 2        # NOTES.md: met epsilon = 1 deg at its second iteration; later ones drift (2.4 deg at 4)
   inner_max_iter: 3
   eps_deg: 1
   tube_eps_deg: 1.0e-4
