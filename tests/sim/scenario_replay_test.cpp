@@ -1,13 +1,13 @@
 // The planner's own plans replayed in the simulator (issue 3's scenario tests): paper_forward and
 // forward with tvlqr in calm air, forward_gust with tvlqr against open_loop, and the physical check
-// on a real sim.csv. Each scenario is planned once by the real binary; a scenario file that does
-// not exist yet is skipped with a message.
+// on a real sim.csv. Each scenario is planned once by the real binary (cached on disk); a scenario
+// file that does not exist yet is skipped with a message.
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 
@@ -40,17 +40,29 @@ std::string readFile(const std::string& p) {
   return s.str();
 }
 
-// plans a scenario once per test binary; returns the plan folder or "" (with a reason) on failure
+long mtime(const std::string& p) {
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0 ? static_cast<long>(st.st_mtime) : 0;
+}
+
+// plans a scenario once: ctest runs each test in its own process, so plans are cached on disk under
+// the binary's and the scenario's modification times (a rebuild or an edit plans afresh); parallel
+// processes plan into private folders and the first rename wins. Returns "" with a reason on failure.
 std::string planned(const std::string& name, std::string* why) {
-  static std::map<std::string, std::string> cache;
-  if (cache.count(name)) return cache[name];
-  const std::string dir = ::testing::TempDir() + "replay_" + name;
-  const std::string log = dir + ".plan.log";
-  std::system(("rm -rf '" + dir + "'").c_str());
-  const int code = runQuiet(kBinary + " plan '" + kScenarios + name + ".yaml' --out '" + dir + "'", log);
-  cache[name] = code == 0 ? dir : "";
-  if (code != 0) *why = "tiltwing plan " + name + " exited " + std::to_string(code) + ":\n" + readFile(log);
-  return cache[name];
+  const std::string scenario = kScenarios + name + ".yaml";
+  const std::string dir = ::testing::TempDir() + "replay_plan_" + name + "_" + std::to_string(mtime(kBinary)) +
+                          "_" + std::to_string(mtime(scenario));
+  if (exists(dir + "/plan.csv")) return dir;
+  const std::string tmp = dir + ".tmp" + std::to_string(::getpid());
+  const std::string log = tmp + ".log";
+  std::system(("rm -rf '" + tmp + "'").c_str());
+  const int code = runQuiet(kBinary + " plan '" + scenario + "' --out '" + tmp + "'", log);
+  if (code != 0) {
+    *why = "tiltwing plan " + name + " exited " + std::to_string(code) + ":\n" + readFile(log);
+    return "";
+  }
+  if (std::rename(tmp.c_str(), dir.c_str()) != 0) std::system(("rm -rf '" + tmp + "'").c_str());
+  return exists(dir + "/plan.csv") ? dir : "";
 }
 
 struct Tracking {
