@@ -389,15 +389,16 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
                                       p.gamma_min, p.gamma_max);
     }
     {
-      double worst = 0;
+      // the most negative per-step gain of the explicit gamma step: below -1 the step is unstable (NOTES.md)
+      double worst = 1;
       for (size_t k = 0; k < n; ++k) {
         const double sl = normalForceSlope(p, trim.alpha[k], guess.energy[k], tau[k]);
-        worst = std::max(worst, std::fabs(gammaStepGain(p, ps.delta[k], guess.energy[k], sl)));
+        worst = std::min(worst, gammaStepGain(p, ps.delta[k], guess.energy[k], sl));
       }
       res.worst_step_gain = worst;
       double gdev = 0;
       for (size_t k = 0; k < n; ++k) gdev = std::max(gdev, std::fabs(guess.gamma[k] - gstar[k]));
-      log(fmt("guess: trim alpha %.1f..%.1f deg, worst explicit step gain |1 - delta f'/(m E)| = %.3g, "
+      log(fmt("guess: trim alpha %.1f..%.1f deg, lowest explicit step gain 1 - delta f'/(m E) = %.3g, "
               "max |gamma - gamma*| %.3g deg, %.3f s",
               *std::min_element(trim.alpha.begin(), trim.alpha.end()) * kDeg,
               *std::max_element(trim.alpha.begin(), trim.alpha.end()) * kDeg, worst, gdev * kDeg, since(t0)));

@@ -95,7 +95,8 @@ struct PlanResult {
   double max_gamma_dev = 0;              // max |gamma - gamma*| [rad]
   double tube_excursion = 0;             // max distance of the exact-f gamma outside the tube [rad]
   size_t uniform_points = 0, mesh_points = 0;
-  double min_step = 0, worst_step_gain = 0;
+  double min_step = 0;
+  double worst_step_gain = 0;            // min over k of 1 - delta_k f'_k / (m E_k) at the trim (< -1: unstable)
   DcDecomposition::TableReport dc_report;
 };
 
