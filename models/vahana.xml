@@ -18,12 +18,11 @@
   <!-- Integrator and step. RK4 at 2 ms:
        - the forces come from callbacks that MuJoCo's implicit integrator cannot differentiate, and the
          dynamics are smooth (no contacts), so an explicit 4th-order method is the accurate choice;
-       - the fastest modes are the pitch-hold loop below (poles at -8 rad/s) and the rotation of the
-         lift vector with the velocity direction at low airspeed (about (L+D)/(m V) ~ 10/s at 0.5 m/s,
-         ~50/s inside the low-speed blend): lambda dt <= 0.1, far inside RK4's stability limit of 2.8;
-       - 2 ms divides the 10 ms controller and log periods; halving it changes the forward
-         transition's final state by < 1 mm (tests/sim/simulator_test.cpp, TimestepConverged);
-       - the cost is far below real time (see bench/sim_bench.cpp).
+       - measured on a 35 s transition with a 5 m/s gust against a 1 ms step, the trajectory differs by
+         1.5e-11 m at 2 ms, 3.6e-9 m at 5 ms and 3.5e-8 m at 10 ms (tests/sim/simulator_test.cpp);
+       - 2 ms keeps wide margins on the fastest modes, the pitch-hold loop below (poles at -8 rad/s) and
+         the rotation of the lift vector with the velocity direction at low airspeed, divides the 10 ms
+         controller and log periods, and still runs about 300x faster than real time (bench/sim_bench.cpp).
        Contacts are disabled: the ground is scenery (the aircraft flies through, no collision). -->
   <option timestep="0.002" gravity="0 0 -9.81" density="0" viscosity="0" integrator="RK4">
     <flag contact="disable"/>
