@@ -1,10 +1,15 @@
 # app: the command line. tiltwing_app holds everything but main() so tests and fuzzers can link it.
 add_library(tiltwing_app
+  checks.cpp
   cli.cpp
   commands.cpp
   cmd_plan.cpp
+  cmd_run.cpp
   cmd_sim.cpp
+  interrupt_guard.cpp
+  junit_report.cpp
   scenario.cpp
+  scenario_render.cpp
   scenario_sim.cpp
   summary.cpp
   yaml_reader.cpp

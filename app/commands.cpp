@@ -19,6 +19,11 @@ const std::vector<Command>& commands() {
        "tiltwing plan SCENARIO [--out DIR]", runPlan},
       {"sim", "replay a plan in MuJoCo under a tracking controller, with wind",
        "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr]", runSim},
+      {"run", "the main job: plan, simulate, render video and figures, check thresholds, summarise",
+       "tiltwing run SCENARIO [--out DIR] [--controller open_loop|tvlqr] [--junit FILE] [--no-video] [--no-figures]\n"
+       "                      [--camera side|chase|wide] [--width W] [--height H] [--fps N] [--crf N]\n"
+       "                      [--speed auto|FACTOR] [--video-seconds S]",
+       runRun},
   };
   return list;
 }

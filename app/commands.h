@@ -22,5 +22,6 @@ int runGuarded(const Command& cmd, const std::vector<std::string>& args);
 
 int runPlan(const std::vector<std::string>& args);
 int runSim(const std::vector<std::string>& args);
+int runRun(const std::vector<std::string>& args);
 
 }  // namespace tiltwing

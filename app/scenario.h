@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "app/checks.h"
+#include "app/render_settings.h"
 #include "app/yaml_reader.h"
 #include "planner/path.h"
 #include "planner/planner.h"
@@ -30,10 +32,16 @@ struct Scenario {
   SimSettings sim;                 // section `sim` (app/scenario_sim.cpp)
   ControllerSettings controller;   // section `controller`
   WindSettings wind;               // section `wind`
+  RenderSettings render;           // section `render` (app/scenario_render.cpp)
+  std::vector<Check> checks;       // section `checks` (app/scenario_render.cpp, app/checks.h)
 };
 
 /// Reads the simulator's sections `sim`, `controller` and `wind` into `sc` (app/scenario_sim.cpp).
 void parseSimSections(YamlMap& root, Scenario* sc);
+
+/// Reads the sections only `tiltwing run` uses, `render` and `checks`, into `sc` (app/scenario_render.cpp);
+/// call after the planner's and simulator's sections, which the checks' metrics depend on.
+void parseRunSections(YamlMap& root, Scenario* sc);
 
 /// Reads and validates a scenario file; throws ScenarioError naming the file, line and key.
 Scenario loadScenario(const std::string& file);

@@ -166,6 +166,20 @@ std::vector<std::vector<double>> YamlMap::numberTable(const char* key, size_t si
   return out;
 }
 
+std::vector<LocatedString> YamlMap::stringList(const char* key) {
+  YAML::Node n = get(key);
+  std::vector<LocatedString> out;
+  if (!n) return out;
+  if (!n.IsSequence()) fail(key, "expected a list");
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) {
+      throw ScenarioError(where(n[i]) + ": key '" + keyPath(key) + "[" + std::to_string(i) + "]': expected a string");
+    }
+    out.push_back({n[i].Scalar(), where(n[i])});
+  }
+  return out;
+}
+
 std::optional<YamlMap> YamlMap::map(const char* key) {
   YAML::Node n = get(key);
   if (!n) return std::nullopt;

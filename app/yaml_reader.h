@@ -19,6 +19,12 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A string read from a scenario, with where it was written ("file:line").
+struct LocatedString {
+  std::string value;
+  std::string where;
+};
+
 /// A YAML mapping being read; call finish() once all known keys are read.
 class YamlMap {
  public:
@@ -44,6 +50,8 @@ class YamlMap {
   YamlMap requireMap(const char* key);
   /// Optional list of maps.
   std::vector<YamlMap> mapList(const char* key);
+  /// Optional list of strings (e.g. checks), each with its own line for messages.
+  std::vector<LocatedString> stringList(const char* key);
   /// Optional list of numeric lists (e.g. waypoints), each with `size` entries.
   std::vector<std::vector<double>> numberTable(const char* key, size_t size, double lo, double hi);
 

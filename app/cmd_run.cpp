@@ -1,0 +1,423 @@
+// tiltwing run SCENARIO [--out DIR] [--controller NAME] [--junit FILE] [render options]
+//
+// The main job: plan, simulate, render the video and the figures, evaluate the checks, summarise.
+// Every file is written atomically. A failing stage keeps the complete files of the stages before
+// it, writes summary.json naming the failed stage, and exits with that stage's code (docs/run.md).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <unistd.h>
+
+#include "app/checks.h"
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/interrupt_guard.h"
+#include "app/junit_report.h"
+#include "app/plan_stage.h"
+#include "app/sim_stage.h"
+#include "app/summary.h"
+#include "planner/atomic_file.h"
+#include "planner/plan_csv.h"
+#include "render/figures.h"
+#include "render/gl_context.h"
+#include "render/video_renderer.h"
+#include "sim/aircraft_loader.h"
+
+namespace tiltwing {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// the figures writeFigures() makes, by file stem (render/figures.h)
+const char* const kFigureStems[] = {"fig3_time_histories", "fig4_path_thrust", "fig5_tube", "fig6_objective",
+                                    "sim_vs_plan"};
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+// ---- command-line overrides of the render section ----
+
+// CLI option for each field validateVideoSettings() may name
+const char* optionFor(const std::string& field) {
+  if (field == "width") return "--width";
+  if (field == "height") return "--height";
+  if (field == "fps") return "--fps";
+  if (field == "camera") return "--camera";
+  if (field == "speed") return "--speed";
+  if (field == "max_duration_s") return "--video-seconds";
+  if (field == "crf") return "--crf";
+  return nullptr;
+}
+
+void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
+  VideoSettings& v = r->video_settings;
+  if (cli.has("--no-video")) r->video = false;
+  if (cli.has("--no-figures")) r->figures = false;
+  // wide limits here; validateVideoSettings() below holds the real ranges
+  constexpr long kAny = 1000000000L;
+  v.width = static_cast<int>(cli.integer("--width", v.width, -kAny, kAny));
+  v.height = static_cast<int>(cli.integer("--height", v.height, -kAny, kAny));
+  v.fps = static_cast<int>(cli.integer("--fps", v.fps, -kAny, kAny));
+  v.crf = static_cast<int>(cli.integer("--crf", v.crf, -kAny, kAny));
+  v.camera = cli.value("--camera", v.camera);
+  if (cli.has("--speed")) {
+    v.speed = cli.value("--speed") == "auto" ? 0 : cli.number("--speed", 0, 1e-9, 1e12);
+  }
+  v.max_duration_s = cli.number("--video-seconds", v.max_duration_s, -1e12, 1e12);
+  try {
+    validateVideoSettings(v);
+  } catch (const RenderSettingsError& e) {
+    const std::string msg = e.what();
+    const size_t colon = msg.find(": ");
+    const std::string field = colon == std::string::npos ? "" : msg.substr(7, colon - 7);
+    const char* opt = optionFor(field);
+    if (opt && cli.has(opt)) throw UsageError("option " + std::string(opt) + ": " + msg);
+    throw;  // the scenario's own values were validated when it was read
+  }
+}
+
+// ---- one run ----
+
+FlightLog toFlightLog(const SimLog& s) {
+  FlightLog f;
+  f.t = s.t, f.x = s.x, f.alt = s.alt, f.v = s.v, f.gamma = s.gamma, f.theta = s.theta, f.iw = s.iw;
+  f.alpha = s.alpha, f.alpha_e = s.alpha_e, f.thrust = s.thrust, f.torque = s.torque;
+  f.thrust_ff = s.thrust_ff, f.torque_ff = s.torque_ff, f.wind_x = s.wind_x, f.wind_z = s.wind_z;
+  f.x_ref = s.x_ref, f.alt_ref = s.alt_ref, f.v_ref = s.v_ref, f.iw_ref = s.iw_ref;
+  f.gamma_lo = s.gamma_lo, f.gamma_hi = s.gamma_hi;
+  return f;
+}
+
+std::vector<IterationPoint> toIterationPoints(const std::vector<IterationRecord>& records) {
+  std::vector<IterationPoint> out;
+  for (const IterationRecord& r : records) out.push_back({r.outer, r.inner, r.objective, r.tube_width_max_deg});
+  return out;
+}
+
+/// The state of one `tiltwing run`: what has been written, how long each stage took, and how to
+/// record a failure.
+class Run {
+ public:
+  Run(const Scenario& sc, const std::string& out, const std::string& junit, const ControllerSettings& controller,
+      const RenderSettings& render)
+      : sc_(sc), out_(out), junit_(junit), controller_(controller), render_(render) {
+    summary_["scenario"] = sc.name;
+    summary_["scenario_file"] = sc.file;
+    artifacts_ = nlohmann::json::object();
+    stages_ = nlohmann::json::array();
+  }
+
+  int execute();
+
+ private:
+  std::string file(const std::string& name) const { return (fs::path(out_) / name).string(); }
+  std::string figureFile(const char* stem) const {
+    return (fs::path(out_) / "figures" / (std::string(stem) + ".png")).string();
+  }
+  std::vector<std::string> allOutputs() const;
+  void removeStale() const;
+  void beginStage(const char* name);
+  void endStage(const std::string& detail);
+  nlohmann::json runObject(const std::string& status, int code, const std::string& message) const;
+  void armLastWords();
+  int fail(int code, const std::string& message);
+  void writeJunitIfAsked();
+  void renderVideoStage(const mjModel* model, const Plan& plan, const FlightLog& log);
+  void figuresStage(const PlanResult& plan, const FlightLog& log);
+
+  const Scenario& sc_;
+  std::string out_, junit_;
+  ControllerSettings controller_;
+  RenderSettings render_;
+  std::unique_ptr<InterruptGuard> guard_;
+  Clock::time_point start_ = Clock::now(), stage_start_;
+  std::string stage_;
+  nlohmann::json summary_, artifacts_, stages_;
+  std::vector<CheckResult> results_;
+  bool evaluated_ = false;
+};
+
+std::vector<std::string> Run::allOutputs() const {
+  std::vector<std::string> v = {file("plan.csv"), file("sim.csv"), file("transition.mp4"), file("summary.json")};
+  for (const char* s : kFigureStems) v.push_back(figureFile(s));
+  if (!junit_.empty()) v.push_back(junit_);
+  return v;
+}
+
+// the folder must never mix two runs: a previous run's files go before this one writes any
+void Run::removeStale() const {
+  for (const std::string& f : allOutputs()) {
+    if (f == junit_) continue;  // written (or replaced) at the end of every run that gets that far
+    std::error_code ec;
+    fs::remove(f, ec);
+    if (ec) throw OutputError(f + ": cannot remove the previous run's file: " + ec.message());
+  }
+}
+
+void Run::beginStage(const char* name) {
+  stage_ = name;
+  stage_start_ = Clock::now();
+  armLastWords();
+}
+
+void Run::endStage(const std::string& detail) {
+  const double s = seconds(stage_start_);
+  stages_.push_back({{"stage", stage_}, {"status", "ok"}, {"wall_s", jsonNumber(s)}});
+  char line[512];
+  std::snprintf(line, sizeof(line), "[run] %-8s %7.2f s  %s", stage_.c_str(), s, detail.c_str());
+  std::cerr << line << std::endl;
+}
+
+nlohmann::json Run::runObject(const std::string& status, int code, const std::string& message) const {
+  nlohmann::json r;
+  r["status"] = status;
+  r["exit_code"] = code;
+  r["failed_stage"] = status == "ok" ? nlohmann::json() : nlohmann::json(stage_);
+  if (!message.empty()) r["message"] = message;
+  r["controller"] = toString(controller_.type);
+  r["stages"] = stages_;
+  r["wall_s"] = jsonNumber(seconds(start_));
+  return r;
+}
+
+// what summary.json says if a signal stops the run during the current stage
+void Run::armLastWords() {
+  if (!guard_) return;
+  nlohmann::json s = summary_;
+  s["run"] = runObject("interrupted", kExitInterrupted, "interrupted during the " + stage_ + " stage");
+  s["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "interrupted before the checks");
+  nlohmann::json a = artifacts_;
+  a["summary"] = file("summary.json");
+  s["artifacts"] = a;
+  guard_->setLastWords(file("summary.json"), s.dump(2) + "\n");
+}
+
+void Run::writeJunitIfAsked() {
+  if (junit_.empty()) return;
+  JunitRun j;
+  j.suite = "tiltwing." + sc_.name;
+  j.scenario_file = sc_.file;
+  j.controller = toString(controller_.type);
+  j.time_s = seconds(start_);
+  if (!evaluated_) j.not_evaluated = "the run stopped in its " + stage_ + " stage";
+  writeJunit(junit_, j, sc_.checks, results_);
+  artifacts_["junit"] = junit_;
+}
+
+// records the failure of the current stage in summary.json (best effort) and returns `code`
+int Run::fail(int code, const std::string& message) {
+  stages_.push_back({{"stage", stage_}, {"status", "failed"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
+  std::cerr << "error: " << message << "\n";
+  if (evaluated_) printCheckTable(results_, std::cerr);
+  try {
+    writeJunitIfAsked();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+  summary_["run"] = runObject("failed", code, message);
+  summary_["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "the " + stage_ + " stage failed");
+  artifacts_["summary"] = file("summary.json");
+  summary_["artifacts"] = artifacts_;
+  try {
+    writeSummary(out_, summary_);
+    std::cerr << "[run] " << stage_ << " failed (exit " << code << "); kept the complete files of earlier stages; "
+              << file("summary.json") << " records the failure\n";
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << " (no summary.json)\n";
+  }
+  if (guard_) guard_->setLastWords("", "");  // the summary on disk is final
+  return code;
+}
+
+void Run::renderVideoStage(const mjModel* model, const Plan& plan, const FlightLog& log) {
+  beginStage("video");
+  VideoSettings vs = render_.video_settings;
+  vs.controller = toString(controller_.type);
+  const std::string path = file("transition.mp4");
+  const VideoReport v = renderVideo(model, plan, log, vs, path);
+  artifacts_["video"] = path;
+  summary_["video"] = {{"path", path},
+                       {"frames", v.frames},
+                       {"duration_s", jsonNumber(v.duration_s)},
+                       {"playback_speed", jsonNumber(v.speed)},
+                       {"width", vs.width},
+                       {"height", vs.height},
+                       {"fps", vs.fps},
+                       {"camera", vs.camera},
+                       {"crf", vs.crf},
+                       {"render_fps", jsonNumber(v.fps)},
+                       {"wall_s", jsonNumber(v.wall_s)}};
+  endStage(std::to_string(v.frames) + " frames, " + fmt("%.1f", v.duration_s) + " s of video at " +
+           fmt("%g", v.speed) + "x (" + fmt("%.1f", v.fps) + " frames/s) -> " + path);
+}
+
+void Run::figuresStage(const PlanResult& r, const FlightLog& log) {
+  beginStage("figures");
+  const std::string dir = file("figures");
+  nlohmann::json figs = nlohmann::json::object();
+  std::vector<std::string> written;
+  try {
+    written = writeFigures(r.plan, toIterationPoints(r.iterations), log, dir, render_.figure_settings);
+  } catch (...) {
+    // each figure is atomic: list those that were completed before the failure
+    for (const char* s : kFigureStems) {
+      if (fs::exists(figureFile(s))) figs[s] = figureFile(s);
+    }
+    if (!figs.empty()) artifacts_["figures"] = figs;
+    throw;
+  }
+  for (const std::string& w : written) figs[fs::path(w).stem().string()] = w;
+  artifacts_["figures"] = figs;
+  endStage(std::to_string(written.size()) + " PNG figures -> " + dir + "/");
+}
+
+int Run::execute() {
+  // input first: a bad model is bad input, and nothing is written for bad input
+  const UniqueMjModel model = loadModel(sc_.aircraft);
+  const AircraftParams params = readAircraftParams(model.get(), sc_.aircraft);
+  ensureOutputDir(out_);
+  if (!junit_.empty()) {
+    const fs::path parent = fs::path(junit_).parent_path();
+    ensureOutputDir(parent.empty() ? "." : parent.string());
+  }
+  std::vector<std::string> temporaries;
+  for (const std::string& f : allOutputs()) temporaries.push_back(f + ".tmp." + std::to_string(::getpid()));
+  guard_ = std::make_unique<InterruptGuard>(temporaries);
+
+  const VideoSettings& vs = render_.video_settings;
+  std::cerr << "[run] " << sc_.name << " (" << sc_.file << ") -> " << out_ << ": plan, sim ("
+            << toString(controller_.type) << "), "
+            << (render_.video ? "video " + std::to_string(vs.width) + "x" + std::to_string(vs.height) + " " +
+                                    std::to_string(vs.fps) + " fps " + vs.camera + ", "
+                              : std::string("no video, "))
+            << (render_.figures ? "figures, " : "no figures, ") << sc_.checks.size() << " checks" << std::endl;
+
+  // ---- plan ----
+  beginStage("plan");
+  const PlanResult plan = runPlanStage(sc_, params);  // PlannerInputError: bad input, nothing written
+  summary_["planner"] = plannerSummary(plan, sc_);
+  try {
+    removeStale();
+    if (!usable(plan.status)) return fail(kExitPlanFailed, planFailureMessage(plan, sc_));
+    writePlanCsv(plan.plan, file("plan.csv"));
+  } catch (const OutputError& e) {
+    return fail(kExitOutputFailed, e.what());
+  }
+  artifacts_["plan_csv"] = file("plan.csv");
+  endStage(std::string(toString(plan.status)) + ", " + std::to_string(plan.plan.size()) + " points, t_f " +
+           fmt("%.2f", plan.duration) + " s -> " + file("plan.csv"));
+
+  // ---- sim ----
+  beginStage("sim");
+  SimResult sim;
+  try {
+    sim = runSimStage(sc_, plan.plan, controller_);
+  } catch (const ScenarioError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const ModelError& e) {
+    return fail(kExitBadInput, e.what());
+  }
+  summary_["tracking"] = trackingSummary(sim, sc_, file("plan.csv"));
+  if (sim.status != SimStatus::Ok) {
+    return fail(kExitSimFailed, sc_.file + ": simulation failed (" + toString(sim.status) + "): " + sim.message +
+                                    "; sim.csv not written");
+  }
+  try {
+    writeSimCsv(sim.log, file("sim.csv"));
+  } catch (const std::exception& e) {
+    return fail(kExitOutputFailed, e.what());
+  }
+  artifacts_["sim_csv"] = file("sim.csv");
+  // the checks need only the planner and tracking objects: evaluate them now, report them last
+  for (const Check& c : sc_.checks) results_.push_back(evaluateCheck(c, summary_));
+  evaluated_ = true;
+  summary_["checks"] = checksSummary(sc_.checks, results_, "");
+  endStage(std::string(toString(sim.status)) + ", " + std::to_string(sim.log.size()) + " rows, " +
+           fmt("%.2f", sim.metrics.duration_s) + " s simulated, max alt dev " + fmt("%.2f", sim.metrics.max_alt_dev_m) +
+           " m -> " + file("sim.csv"));
+
+  // ---- video and figures: OSMesa failures and unwritable files are output failures ----
+  const FlightLog log = toFlightLog(sim.log);
+  for (const bool video : {true, false}) {
+    if (video ? !render_.video : !render_.figures) continue;
+    try {
+      if (video) {
+        renderVideoStage(model.get(), plan.plan, log);
+      } else {
+        figuresStage(plan, log);
+      }
+    } catch (const RenderSettingsError& e) {
+      return fail(kExitBadInput, e.what());
+    } catch (const GlError& e) {
+      return fail(kExitOutputFailed, std::string(e.what()) +
+                                         " (the video and figures need Mesa's off-screen renderer, libosmesa6; "
+                                         "--no-video --no-figures skips them)");
+    } catch (const OutputError& e) {
+      return fail(kExitOutputFailed, e.what());
+    }
+  }
+
+  // ---- summary: junit first, so that summary.json lists it; summary.json last ----
+  beginStage("summary");
+  const int code = std::any_of(results_.begin(), results_.end(), [](const CheckResult& r) { return !r.passed; })
+                       ? kExitChecksFailed : kExitOk;
+  try {
+    writeJunitIfAsked();
+    artifacts_["summary"] = file("summary.json");
+    stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
+    summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "");
+    summary_["artifacts"] = artifacts_;
+    writeSummary(out_, summary_);
+  } catch (const OutputError& e) {
+    stages_.erase(stages_.size() - 1);
+    return fail(kExitOutputFailed, e.what());
+  }
+  guard_->setLastWords("", "");
+  printCheckTable(results_, std::cerr);
+  std::string times;
+  for (const auto& s : stages_) {
+    times += (times.empty() ? "" : ", ") + s.at("stage").get<std::string>() + " " +
+             fmt("%.2f", s.at("wall_s").get<double>()) + " s";
+  }
+  std::cerr << "[run] done in " << fmt("%.1f", seconds(start_)) << " s (" << times << "); " << file("summary.json")
+            << " lists " << artifacts_.size() << " artifacts" << (code ? "; exit 1: a check failed" : "") << "\n";
+  return code;
+}
+
+}  // namespace
+
+int runRun(const std::vector<std::string>& args) {
+  CliArgs cli(args,
+              {"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed",
+               "--video-seconds", "--crf"},
+              {"--no-video", "--no-figures"}, 1, 1);
+  const Scenario sc = loadScenario(cli.positional()[0]);
+  RenderSettings render = sc.render;
+  applyRenderOptions(cli, &render);
+  ControllerSettings controller = sc.controller;
+  if (cli.has("--controller")) {
+    const std::string name = cli.value("--controller");
+    if (!parseControllerType(name, &controller.type)) {
+      throw UsageError("unknown controller '" + name + "' (expected one of: open_loop, tvlqr)");
+    }
+  }
+  const std::string out = cli.value("--out", sc.output.dir);
+  if (out.empty()) throw UsageError("option --out needs a folder");
+  if (cli.has("--junit") && cli.value("--junit").empty()) throw UsageError("option --junit needs a file name");
+  Run run(sc, out, cli.value("--junit"), controller, render);
+  return run.execute();
+}
+
+}  // namespace tiltwing
