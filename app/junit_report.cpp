@@ -44,7 +44,10 @@ std::string timestamp() {
   return buf;
 }
 
-std::string caseName(const Check& c) { return c.text + " [" + c.metric + "]"; }
+// the check as written, with the metric it resolved to when the text does not already say it
+std::string caseName(const Check& c) {
+  return c.text.find(c.metric) == std::string::npos ? c.text + " [" + c.metric + "]" : c.text;
+}
 
 }  // namespace
 

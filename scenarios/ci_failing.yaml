@@ -1,0 +1,70 @@
+# A CI-style scenario whose checks are violated, on purpose: forward.yaml's plan flown open loop
+# (planned T and M only, no feedback). The open-loop replay sinks and climbs away from the plan
+# (measured: max alt dev 8.9 m, max alpha_e 18.3 deg, tube exit fraction ~1), so three of the five
+# checks fail and `tiltwing run` exits 1 with a FAIL table and, with --junit, a JUnit report that
+# lists them (tests/app/cli_run_test.cpp). The planning sections are forward.yaml's, copied.
+name: ci_failing
+description: >
+  forward.yaml's transition replayed open loop: checks on altitude, alpha_e and the tube fail.
+
+aircraft: ../models/vahana.xml
+
+path:
+  type: level
+  length_m: 500            # Table I's "time step" 0.5 read as a path step: N = 1000 steps of 0.5 m
+
+mesh:
+  steps: 1000              # N of the uniform mesh
+  graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
+
+boundary:                  # Table II, forward
+  V0_mps: 0.5
+  Vf_mps: 40
+  iw0_deg: 75
+  omega0_dps: 0
+  gamma0_deg: 0
+
+p1:
+  V_min_mps: 0.5           # E_k >= V_min^2; without it the LP optimum stops the aircraft (NOTES.md)
+  time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
+  drag_device: 0           # d: no high-drag device in the forward transition
+  fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
+  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
+
+dc:
+  degree: 12               # 2n (the paper's 26 inflates curvature; NOTES.md)
+  alpha_fit_deg: [-30, 80] # inside the poles of T(tau, alpha) at -87.7 and 91.9 deg
+  grid: [32, 32]           # lookup table nodes in V and tau
+  weights: speed           # bilinear weights linear in V = sqrt(E) (NOTES.md)
+  mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
+
+tube:
+  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
+  refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
+
+planner:
+  outer_max_iter: 1        # the paper's runs: 1 outer iteration (P1 once)
+  inner_max_iter: 3        # and at most 3 P2 iterations
+  eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
+  tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+# ---- simulation: no feedback ----
+controller:
+  type: open_loop
+
+# ---- no video or figures: the gate needs only the plan and the flight ----
+render:
+  video: false
+  figures: false
+
+checks:
+  - max_alt_dev_m <= 5                # fails: open loop drifts ~9 m from the planned altitude
+  - max_alpha_e_deg <= 15             # fails: 18.3 deg flown
+  - tube_exit_fraction <= 0.01        # fails: gamma is outside the planned tube nearly all the time
+  - abs(final_speed_err_mps) <= 1     # passes: 0.5 m/s
+  - planner.duration_s <= 30          # passes: t_f 21.3 s
