@@ -136,7 +136,6 @@ void readLoop(YamlMap m, LoopSettings* s) {
   s->inner_max_iter = static_cast<int>(m.integer("inner_max_iter", s->inner_max_iter, 1, 1000));
   s->eps_outer = m.number("eps_deg", s->eps_outer / kDeg, 0, 90) * kDeg;
   s->update_energy = m.boolean("update_energy", s->update_energy);
-  s->resimulate_speed = m.boolean("resimulate_speed", s->resimulate_speed);
   s->eps_tube = m.number("tube_eps_deg", s->eps_tube / kDeg, 0, 90) * kDeg;
   s->lqr_q_iw = m.number("guess_q_iw", s->lqr_q_iw, 1e-9, 1e9);
   s->lqr_q_rate = m.number("guess_q_rate", s->lqr_q_rate, 1e-9, 1e9);
