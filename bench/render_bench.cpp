@@ -235,7 +235,7 @@ int main(int argc, char** argv) {
   setup.model = loadModel(model);
   if (argc > 3) {
     setup.plan = readPlanCsv(argv[2]);
-    setup.log = readFlightLogCsv(argv[3]);
+    setup.log = readSimCsv(argv[3]);
   } else {
     setup.plan = testing_flight::plan();
     setup.log = testing_flight::log(setup.plan);

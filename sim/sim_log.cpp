@@ -33,8 +33,14 @@ auto columnsOf(L& log) -> std::vector<V*> {
 }  // namespace
 
 void SimLog::reserve(size_t n) {
-  for (auto* c : columnsOf<SimLog, std::vector<double>>(*this)) c->reserve(n);
+  for (auto* c : columns()) c->reserve(n);
 }
+
+void SimLog::resize(size_t n) {
+  for (auto* c : columns()) c->assign(n, 0.0);
+}
+
+std::vector<std::vector<double>*> SimLog::columns() { return columnsOf<SimLog, std::vector<double>>(*this); }
 
 void writeSimCsv(const SimLog& log, const std::string& path) {
   const auto cols = columnsOf<const SimLog, const std::vector<double>>(log);
@@ -56,29 +62,56 @@ void writeSimCsv(const SimLog& log, const std::string& path) {
   f.commit();
 }
 
-SimLog readSimCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+SimLog parseSimCsv(const std::string& text, const std::string& name) {
+  static const char* const names[kCols] = {
+      "t_s", "x_m", "alt_m", "V_mps", "gamma_deg", "theta_deg", "iw_deg", "alpha_deg", "alpha_e_deg", "T_N", "M_Nm",
+      "T_ff_N", "M_ff_Nm", "wind_x_mps", "wind_z_mps", "x_ref_m", "alt_ref_m", "V_ref_mps", "iw_ref_deg",
+      "gamma_lo_deg", "gamma_hi_deg"};
+  std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != kSimCsvHeader) throw std::runtime_error(path + ": not a sim.csv header");
+  if (!std::getline(in, line)) throw SimLogError(name + ": empty sim.csv");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kSimCsvHeader) {
+    throw SimLogError(name + ":1: header does not match sim.csv's columns (expected '" + std::string(kSimCsvHeader) + "')");
+  }
   SimLog log;
-  auto cols = columnsOf<SimLog, std::vector<double>>(log);
+  auto cols = log.columns();
   int lineno = 1;
   while (std::getline(in, line)) {
     ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const char* p = line.c_str();
+    const std::string where = name + ":" + std::to_string(lineno) + ": ";
+    size_t pos = 0;
     for (int c = 0; c < kCols; ++c) {
+      if (pos == std::string::npos) throw SimLogError(where + "expected " + std::to_string(kCols) + " columns");
+      const size_t end = line.find(',', pos);
+      const std::string cell = line.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
       char* e = nullptr;
-      const double v = std::strtod(p, &e);
-      if (e == p || (c + 1 < kCols && *e != ',') || (c + 1 == kCols && *e != '\0')) {
-        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": bad column " + std::to_string(c + 1));
+      const double v = std::strtod(cell.c_str(), &e);
+      if (cell.empty() || e != cell.c_str() + cell.size()) {
+        throw SimLogError(where + "column '" + names[c] + "' is not a number");
       }
+      if (!std::isfinite(v)) throw SimLogError(where + "column '" + names[c] + "' is not finite");
       cols[c]->push_back(v / (kIsAngle[c] ? kDeg : 1.0));
-      p = e + 1;
+      pos = end == std::string::npos ? std::string::npos : end + 1;
     }
+    if (pos != std::string::npos) throw SimLogError(where + "more than " + std::to_string(kCols) + " columns");
+    const size_t k = log.t.size() - 1;
+    if (k > 0 && !(log.t[k] > log.t[k - 1])) throw SimLogError(where + "t_s must increase");
+    if (log.v[k] < 0) throw SimLogError(where + "V_mps must not be negative");
+    if (log.thrust[k] < 0) throw SimLogError(where + "T_N must not be negative");
   }
+  if (log.size() < 2) throw SimLogError(name + ": a sim.csv needs at least 2 rows");
   return log;
+}
+
+SimLog readSimCsv(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw SimLogError(path + ": cannot open sim.csv");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parseSimCsv(ss.str(), path);
 }
 
 }  // namespace tiltwing

@@ -1,6 +1,7 @@
 // sim.csv: the simulator's fixed-rate log, one row per sample.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,12 @@ namespace tiltwing {
 
 /// Exact header of sim.csv.
 extern const char* const kSimCsvHeader;
+
+/// Malformed sim.csv; the message names the file, the line and the column.
+class SimLogError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The log, one vector per column (SI, angles in radians here; sim.csv writes degrees).
 /// V, gamma, alpha and alpha_e are relative to the air. The reference columns are the plan at the same
@@ -22,12 +29,19 @@ struct SimLog {
   size_t size() const { return t.size(); }
   /// Reserves every column for n rows.
   void reserve(size_t n);
+  /// Resizes every column to n rows of zeros.
+  void resize(size_t n);
+  /// Pointers to every column in header order (21 of them).
+  std::vector<std::vector<double>*> columns();
 };
 
 /// Writes sim.csv atomically (degrees in the angle columns).
 void writeSimCsv(const SimLog& log, const std::string& path);
 
-/// Reads a sim.csv written by writeSimCsv (angles back to radians); throws std::runtime_error.
+/// Parses and validates sim.csv text (angles back to radians); `name` labels errors. Throws SimLogError.
+SimLog parseSimCsv(const std::string& text, const std::string& name);
+
+/// Reads and validates a sim.csv file; throws SimLogError.
 SimLog readSimCsv(const std::string& path);
 
 }  // namespace tiltwing

@@ -13,8 +13,8 @@ namespace {
 
 std::string errorOf(const std::string& text) {
   try {
-    parseFlightLogCsv(text, "sim.csv");
-  } catch (const FlightLogError& e) {
+    parseSimCsv(text, "sim.csv");
+  } catch (const SimLogError& e) {
     return e.what();
   }
   return "";
@@ -29,8 +29,8 @@ std::string row(double t) {
 TEST(FlightLog, RoundTripsThroughCsv) {
   const FlightLog a = testing_flight::log(testing_flight::plan(5, 11), 20);
   const std::string path = ::testing::TempDir() + "sim_roundtrip.csv";
-  writeFlightLogCsv(a, path);
-  const FlightLog b = readFlightLogCsv(path);
+  writeSimCsv(a, path);
+  const FlightLog b = readSimCsv(path);
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < a.size(); ++k) {
     EXPECT_NEAR(a.iw[k], b.iw[k], 1e-9);
@@ -40,14 +40,14 @@ TEST(FlightLog, RoundTripsThroughCsv) {
 }
 
 TEST(FlightLog, AnglesAreDegreesInTheFile) {
-  const std::string header = std::string(kFlightLogCsvHeader) + "\n";
-  const FlightLog l = parseFlightLogCsv(header + row(0) + row(1), "sim.csv");
+  const std::string header = std::string(kSimCsvHeader) + "\n";
+  const FlightLog l = parseSimCsv(header + row(0) + row(1), "sim.csv");
   EXPECT_NEAR(l.iw[0], M_PI / 180, 1e-12);   // iw_deg = 1
   EXPECT_DOUBLE_EQ(l.thrust[0], 1);         // T_N = 1
 }
 
 TEST(FlightLog, ErrorsNameFileLineAndColumn) {
-  const std::string header = std::string(kFlightLogCsvHeader) + "\n";
+  const std::string header = std::string(kSimCsvHeader) + "\n";
   EXPECT_NE(errorOf("t_s,x_m\n" + row(0)).find("sim.csv:1: header"), std::string::npos);
   EXPECT_NE(errorOf(header + row(0) + "1,2,x" + row(0).substr(3)).find("sim.csv:3"), std::string::npos);
   std::string bad = row(0);
@@ -58,7 +58,7 @@ TEST(FlightLog, ErrorsNameFileLineAndColumn) {
   EXPECT_NE(errorOf(header + "0,1\n" + row(1)).find("expected 21 columns"), std::string::npos);
   EXPECT_NE(errorOf(header + row(0).substr(0, row(0).size() - 1) + ",5\n" + row(1)).find("more than 21"),
             std::string::npos);
-  EXPECT_THROW(readFlightLogCsv("/nonexistent/sim.csv"), FlightLogError);
+  EXPECT_THROW(readSimCsv("/nonexistent/sim.csv"), SimLogError);
 }
 
 TEST(FlightLog, SampleInterpolatesAndClamps) {

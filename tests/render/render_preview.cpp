@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   FlightLog log = testing_flight::log(plan);
   if (argc > 4) {
     plan = readPlanCsv(argv[3]);
-    log = readFlightLogCsv(argv[4]);
+    log = readSimCsv(argv[4]);
   }
   const char* env = std::getenv("TILTWING_MODEL");  // another model file, e.g. one being edited
   UniqueMjModel model = loadModel(env ? env : std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml");
