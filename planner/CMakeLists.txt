@@ -4,6 +4,7 @@ add_library(tiltwing_planner
   atomic_file.cpp
   dc_decomposition.cpp
   initial_guess.cpp
+  ipopt_status.cpp
   path.cpp
   path_mesh.cpp
   plan_csv.cpp

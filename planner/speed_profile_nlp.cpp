@@ -1,6 +1,8 @@
 // P1-dagger with the time weight as a convex NLP, solved by IPOPT (MUMPS) with exact derivatives.
 #include "planner/speed_profile_nlp.h"
 
+#include "planner/ipopt_status.h"
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <cmath>
@@ -141,41 +143,6 @@ void SpeedProfileNlp::finalize_solution(Ipopt::SolverReturn, Index n, const Numb
 
 namespace {
 
-// Maps IPOPT's outcome to a status and, for failures, a message a user can act on.
-SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st, std::string* msg) {
-  using A = Ipopt::ApplicationReturnStatus;
-  switch (st) {
-    case A::Solve_Succeeded: return SolveStatus::Solved;
-    case A::Solved_To_Acceptable_Level:
-      *msg = "IPOPT: solved to the acceptable tolerance only";
-      return SolveStatus::Inaccurate;
-    case A::Infeasible_Problem_Detected:
-      *msg = "IPOPT: converged to a point of local infeasibility";
-      return SolveStatus::Infeasible;
-    case A::Maximum_Iterations_Exceeded:
-      *msg = "IPOPT: iteration limit reached (raise p1.max_iter)";
-      return SolveStatus::IterationLimit;
-    case A::Maximum_CpuTime_Exceeded:
-      *msg = "IPOPT: CPU time limit reached";
-      return SolveStatus::IterationLimit;
-    case A::Search_Direction_Becomes_Too_Small:
-      *msg = "IPOPT: search direction became too small (tolerance p1.tol may be too tight)";
-      return SolveStatus::NumericalError;
-    case A::Restoration_Failed:
-      *msg = "IPOPT: restoration phase failed (often an infeasible problem)";
-      return SolveStatus::NumericalError;
-    case A::Diverging_Iterates: *msg = "IPOPT: iterates diverged"; return SolveStatus::NumericalError;
-    case A::Invalid_Number_Detected:
-      *msg = "IPOPT: NaN or Inf in a function evaluation";
-      return SolveStatus::NumericalError;
-    case A::Error_In_Step_Computation: *msg = "IPOPT: error in the step computation"; return SolveStatus::NumericalError;
-    case A::Not_Enough_Degrees_Of_Freedom:
-      *msg = "IPOPT: not enough degrees of freedom (every tau_k fixed?)";
-      return SolveStatus::NumericalError;
-    default: *msg = "IPOPT: failed with return status " + std::to_string(static_cast<int>(st)); return SolveStatus::NumericalError;
-  }
-}
-
 }  // namespace
 
 void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResult* r) {
@@ -211,7 +178,7 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
       return;
     }
     st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-    r->status = mapStatus(st, &r->message);
+    r->status = ipoptStatus(st, "p1", &r->message);
     Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     if (Ipopt::IsValid(stats)) r->iterations = stats->IterationCount();
     fillResult(dt, nlp->solution(), r);

@@ -8,6 +8,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
+#include "planner/ipopt_status.h"
 #include "planner/transition_dynamics.h"
 #include "planner/tube_nlp.h"
 
@@ -323,27 +324,6 @@ const char* TubeNlp::rowName(int r, int* step) const {
   return names[r % kRowsPerStep];
 }
 
-namespace {
-
-SolveStatus mapStatus(Ipopt::ApplicationReturnStatus st) {
-  switch (st) {
-    case Ipopt::Solve_Succeeded:
-      return SolveStatus::Solved;
-    case Ipopt::Solved_To_Acceptable_Level:
-    case Ipopt::Feasible_Point_Found:
-      return SolveStatus::Inaccurate;
-    case Ipopt::Infeasible_Problem_Detected:
-      return SolveStatus::Infeasible;
-    case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return SolveStatus::IterationLimit;
-    default:
-      return SolveStatus::NumericalError;
-  }
-}
-
-}  // namespace
-
 TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s,
                               TubeWarmStart* warm) {
   TubeSolution sol;
@@ -406,7 +386,8 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
     return sol;
   }
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
-  sol.status = mapStatus(st);
+  std::string ipopt_msg;
+  sol.status = ipoptStatus(st, "tube", &ipopt_msg);
   if (Ipopt::IsValid(app->Statistics())) sol.iterations = app->Statistics()->IterationCount();
   const auto& x = nlp->result().x;
   if (x.empty()) {
@@ -458,7 +439,8 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
       }
     }
     std::ostringstream m;
-    m << "P2 tube program " << toString(sol.status) << " after " << sol.iterations << " IPOPT iterations";
+    m << "P2 tube program " << toString(sol.status) << " after " << sol.iterations << " IPOPT iterations (" << ipopt_msg
+      << ")";
     if (worst >= 0) {
       int k = 0;
       const char* name = nlp->rowName(worst, &k);
