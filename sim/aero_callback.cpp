@@ -1,17 +1,31 @@
 #include "sim/aero_callback.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 
 namespace tiltwing {
 
 namespace {
 
-const AeroContext* g_ctx = nullptr;  // the hook carries no user pointer
+// the hook carries no user pointer: each thread's simulation finds its own context here, so
+// simulations on several threads (tiltwing batch) never see each other's aircraft or wind
+thread_local const AeroContext* t_ctx = nullptr;
+
+// mjcb_passive is one process-wide pointer: installed by the first live guard (any thread) and
+// restored by the last one, under this mutex
+std::mutex g_install_mutex;
+int g_live_guards = 0;
+std::atomic<mjfGeneric> g_saved_cb{nullptr};  // the callback before the first guard
 
 void aeroPassive(const mjModel* m, mjData* d) {
-  const AeroContext* ctx = g_ctx;
-  if (!ctx) return;
+  const AeroContext* ctx = t_ctx;
+  if (!ctx) {
+    // a thread without a guard keeps whatever callback it had before any guard existed
+    if (mjfGeneric prev = g_saved_cb.load(std::memory_order_relaxed)) prev(m, d);
+    return;
+  }
   double wind[2];
   const AeroState s = evaluateAero(m, d, *ctx, wind);
   const mjtNum force[3] = {s.force[0], 0, s.force[1]};
@@ -39,14 +53,19 @@ AeroState evaluateAero(const mjModel* m, const mjData* d, const AeroContext& ctx
   return aeroForcesAxis(ctx.params, v_air, axis, t, ctx.blend_speed);
 }
 
-AeroCallbackGuard::AeroCallbackGuard(const AeroContext* ctx) : prev_cb_(mjcb_passive), prev_ctx_(g_ctx) {
-  g_ctx = ctx;
-  mjcb_passive = aeroPassive;
+AeroCallbackGuard::AeroCallbackGuard(const AeroContext* ctx) : prev_ctx_(t_ctx) {
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  if (g_live_guards++ == 0) {
+    g_saved_cb.store(mjcb_passive);
+    mjcb_passive = aeroPassive;
+  }
+  t_ctx = ctx;
 }
 
 AeroCallbackGuard::~AeroCallbackGuard() {
-  mjcb_passive = prev_cb_;
-  g_ctx = prev_ctx_;
+  std::lock_guard<std::mutex> lock(g_install_mutex);
+  t_ctx = prev_ctx_;
+  if (--g_live_guards == 0) mjcb_passive = g_saved_cb.load();
 }
 
 }  // namespace tiltwing

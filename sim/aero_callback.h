@@ -1,7 +1,8 @@
 // The paper's aerodynamics inside MuJoCo: an mjcb_passive callback that applies lift and drag at the
 // site aero_centre through mj_applyFT into qfrc_passive (recomputed every evaluation, unlike the
 // persistent xfrc_applied). MuJoCo 2.2.2 has no plugin API, so the callback is a process-wide global,
-// installed and restored by one RAII guard.
+// installed and restored by one RAII guard; the context it reads is per thread, so simulations may run
+// on several threads at once.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -25,8 +26,10 @@ struct AeroContext {
 /// thrust taken as the thrust actuator's clamped control. wind_out[2] receives the wind used [m/s].
 AeroState evaluateAero(const mjModel* m, const mjData* d, const AeroContext& ctx, double wind_out[2]);
 
-/// Installs the aerodynamic mjcb_passive for its lifetime; restores the previous callback (and
-/// context) on destruction. Guards must be destroyed in reverse order of creation. Not thread-safe.
+/// Sets this thread's aerodynamic context for its lifetime and restores the thread's previous one on
+/// destruction; guards on one thread must be destroyed in reverse order of creation. mjcb_passive is
+/// installed by the first live guard of the process (any thread) and the previous callback restored
+/// by the last; a thread without a guard meanwhile gets that previous callback. Thread-safe.
 class AeroCallbackGuard {
  public:
   explicit AeroCallbackGuard(const AeroContext* ctx);
@@ -35,8 +38,7 @@ class AeroCallbackGuard {
   AeroCallbackGuard& operator=(const AeroCallbackGuard&) = delete;
 
  private:
-  mjfGeneric prev_cb_;
-  const AeroContext* prev_ctx_;
+  const AeroContext* prev_ctx_;  // this thread's context before the guard
 };
 
 }  // namespace tiltwing

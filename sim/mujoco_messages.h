@@ -14,9 +14,11 @@ class MujocoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Installs mju_user_error / mju_user_warning for its lifetime and restores the previous hooks.
-/// Warnings are counted and the first one kept; the previous warning hook (e.g. a test's) is still
-/// called, so nesting never hides a warning. Not thread-safe: MuJoCo's hooks are globals.
+/// Routes MuJoCo's errors and warnings on this thread to this guard for its lifetime. Warnings are
+/// counted and the first one kept by every guard of the thread; the hook from before the first
+/// guard (e.g. a test's) is still called, so nesting never hides a warning. MuJoCo's hooks are
+/// globals: the first live guard of the process installs them, the last restores the previous ones.
+/// Thread-safe; guards on one thread must be destroyed in reverse order of creation.
 class MujocoMessageGuard {
  public:
   MujocoMessageGuard();
@@ -32,9 +34,7 @@ class MujocoMessageGuard {
   void clear();
 
  private:
-  void (*prev_error_)(const char*);
-  void (*prev_warning_)(const char*);
-  MujocoMessageGuard* prev_guard_;
+  MujocoMessageGuard* prev_guard_;  // the thread's enclosing guard
   int warnings_ = 0;
   std::string first_;
   friend void mujocoWarningHook(const char* msg);

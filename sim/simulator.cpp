@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,59 +46,108 @@ std::string at(double t) {
 
 }  // namespace
 
-SimResult simulate(const mjModel* model, const AircraftParams& params, const Plan& plan, const SimSettings& s,
-                   const WindSettings& ws, const ControllerSettings& cs) {
+namespace {
+
+// the plan a reference can be built on, else an input error (not PlanReference's invalid_argument)
+const Plan& checkedPlan(const Plan& plan) {
   if (plan.size() < 2) throw SimInputError("the plan needs at least 2 points");
+  return plan;
+}
+
+}  // namespace
+
+TrackingDesign::TrackingDesign(const mjModel* nominal, const AircraftParams& params, const Plan& plan,
+                               const SimSettings& s, const ControllerSettings& cs)
+    : ref_(checkedPlan(plan)),
+      s_(s),
+      ix_(findAircraftIndices(nominal, "model")),
+      controller_(cs, ref_, ix_, nominal) {
   if (!(s.log_hz > 0) || !(cs.rate_hz > 0)) throw SimInputError("log and control rates must be positive");
-  if (ws.dryden.enabled && !(ws.dryden.sample_hz > 0)) throw SimInputError("the turbulence sample rate must be positive");
-
-  SimResult res;
   MujocoMessageGuard messages;
-  UniqueMjModel m(mj_copyModel(nullptr, model));
+  UniqueMjModel m(mj_copyModel(nullptr, nominal));
   if (s.timestep_s > 0) m->opt.timestep = s.timestep_s;
-  const double dt = m->opt.timestep;
-  const long steps_per_tick = stepsPer(1.0 / cs.rate_hz, dt, "control");
-  const long steps_per_log = stepsPer(1.0 / s.log_hz, dt, "log");
-  const AircraftIndices ix = findAircraftIndices(m.get(), "model");
+  dt_ = m->opt.timestep;
+  steps_per_tick_ = stepsPer(1.0 / cs.rate_hz, dt_, "control");
+  steps_per_log_ = stepsPer(1.0 / s.log_hz, dt_, "log");
+  const double t0 = ref_.startTime();
+  const double t_end = ref_.endTime() + s.extra_time_s;
+  // run to the first log tick at or after the end, so sim.csv keeps its fixed rate to the last row
+  const long log_ticks = static_cast<long>(std::ceil((t_end - t0) / (steps_per_log_ * dt_) - 1e-9));
+  n_steps_ = log_ticks * steps_per_log_;
+  consistency_ = planConsistency(params, plan);
 
+  // the controller is designed on the nominal aircraft in still air
+  AeroContext ctx;
+  ctx.params = params;
+  ctx.ids = ix_;
+  ctx.blend_speed = s.blend_speed_mps;
+  AeroCallbackGuard callback(&ctx);
+  const auto design_start = std::chrono::steady_clock::now();
+  try {
+    if (!controller_.design(m.get(), t0 + n_steps_ * dt_, &message_)) {
+      status_ = SimStatus::DesignFailed;
+      return;
+    }
+  } catch (const MujocoError& e) {
+    status_ = SimStatus::MujocoError;
+    message_ = std::string("while designing the controller: ") + e.what();
+    return;
+  }
+  design_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - design_start).count();
+  if (messages.warningCount() > 0) {
+    status_ = SimStatus::MujocoWarning;
+    message_ = "MuJoCo warning while designing the controller: " + messages.firstWarning();
+  }
+}
+
+Simulator::Simulator(const mjModel* nominal, const SimSettings& s) : m_(mj_copyModel(nullptr, nominal)) {
+  if (s.timestep_s > 0) m_->opt.timestep = s.timestep_s;
+  d_.reset(mj_makeData(m_.get()));
+}
+
+void Simulator::run(const TrackingDesign& design, const AircraftParams& params, const WindSettings& ws,
+                    SimResult* out) {
+  if (ws.dryden.enabled && !(ws.dryden.sample_hz > 0)) throw SimInputError("the turbulence sample rate must be positive");
+  mjModel* m = m_.get();
+  mjData* d = d_.get();
+  if (m->opt.timestep != design.timestep()) {
+    throw SimInputError("the simulator's physics step differs from the one the controller was designed for");
+  }
+  const SimSettings& s = design.settings();
+  const AircraftIndices& ix = design.indices();
+  const TrackingController& controller = design.controller();
+  const PlanReference& ref = design.reference();
+  const Plan& plan = design.plan();
+  const double dt = design.timestep();
+  const long steps_per_tick = design.stepsPerTick(), steps_per_log = design.stepsPerLog();
+  const long n_steps = design.steps();
+  const double t0 = ref.startTime();
+
+  SimResult& res = *out;
+  res.status = design.status();
+  res.message = design.message();
+  res.metrics = TrackingMetrics();
+  res.metrics.controller = toString(controller.settings().type);
+  SimLog& log = res.log;
+  for (std::vector<double>* c : log.columns()) c->clear();
+  if (res.status != SimStatus::Ok) return;
+  res.metrics.design_s = design.designSeconds();
+
+  MujocoMessageGuard messages;
   WindField wind(ws);
   AeroContext ctx;
   ctx.params = params;
   ctx.ids = ix;
   ctx.blend_speed = s.blend_speed_mps;
-  AeroCallbackGuard callback(&ctx);
-
-  const PlanReference ref(plan);
-  const double t0 = ref.startTime();
-  const double t_end = ref.endTime() + s.extra_time_s;
-  // run to the first log tick at or after the end, so sim.csv keeps its fixed rate to the last row
-  const long log_ticks = static_cast<long>(std::ceil((t_end - t0) / (steps_per_log * dt) - 1e-9));
-  const long n_steps = log_ticks * steps_per_log;
-
-  // the controller is designed in still air
-  TrackingController controller(cs, ref, ix, m.get());
-  res.metrics.controller = toString(cs.type);
-  const auto design_start = std::chrono::steady_clock::now();
-  try {
-    if (!controller.design(m.get(), t0 + n_steps * dt, &res.message)) {
-      res.status = SimStatus::DesignFailed;
-      return res;
-    }
-  } catch (const MujocoError& e) {
-    res.status = SimStatus::MujocoError;
-    res.message = std::string("while designing the controller: ") + e.what();
-    return res;
-  }
-  res.metrics.design_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - design_start).count();
-  if (messages.warningCount() > 0) {
-    res.status = SimStatus::MujocoWarning;
-    res.message = "MuJoCo warning while designing the controller: " + messages.firstWarning();
-    return res;
-  }
   ctx.wind = &wind;
+  AeroCallbackGuard callback(&ctx);
+  // the plant's own actuator limits (a perturbed thrust limit) clamp what the nominal controller asks
+  double lo[2], hi[2];
+  controlRange(m, ix.act_thrust, &lo[0], &hi[0]);
+  controlRange(m, ix.act_tilt, &lo[1], &hi[1]);
 
   // initial state from the plan's first row: air-relative velocity V0 along gamma0, theta = 0
-  UniqueMjData d(mj_makeData(m.get()));
+  mj_resetData(m, d);
   const ReferenceSample r0 = ref.at(t0);
   wind.reset(t0, r0.v, r0.alt);
   double w0[2];
@@ -112,7 +162,6 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
   d->qvel[ix.dof_pitch] = 0;
   d->qvel[ix.dof_tilt] = std::isnan(s.initial_tilt_rate) ? r0.iw_rate : s.initial_tilt_rate;
 
-  SimLog& log = res.log;
   log.reserve(static_cast<size_t>(n_steps / steps_per_log) + 2);
   ControlCommand cmd;
   long ticks = 0, sat_t = 0, sat_m = 0, sat_any = 0, steps = 0;
@@ -122,7 +171,15 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
     for (long i = 0; i <= n_steps; ++i) {
       const double t = t0 + i * dt;
       if (i % steps_per_tick == 0) {
-        cmd = controller.compute(t, d.get());
+        cmd = controller.compute(t, d);
+        if (cmd.thrust < lo[0] || cmd.thrust > hi[0]) {
+          cmd.thrust = std::clamp(cmd.thrust, lo[0], hi[0]);
+          cmd.thrust_saturated = true;
+        }
+        if (cmd.torque < lo[1] || cmd.torque > hi[1]) {
+          cmd.torque = std::clamp(cmd.torque, lo[1], hi[1]);
+          cmd.torque_saturated = true;
+        }
         d->ctrl[ix.act_thrust] = cmd.thrust;
         d->ctrl[ix.act_tilt] = cmd.torque;
         d->ctrl[ix.act_pitch] = cmd.torque;  // pitch-hold feedforward cancels the hinge reaction
@@ -133,11 +190,11 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
       }
       if (i % steps_per_log == 0) {
         // positions and velocities at t (mj_step leaves those of its last RK4 stage); no dynamics needed
-        mj_kinematics(m.get(), d.get());
-        mj_comPos(m.get(), d.get());
-        mj_comVel(m.get(), d.get());
+        mj_kinematics(m, d);
+        mj_comPos(m, d);
+        mj_comVel(m, d);
         double w[2];
-        const AeroState a = evaluateAero(m.get(), d.get(), ctx, w);
+        const AeroState a = evaluateAero(m, d, ctx, w);
         const ReferenceSample r = ref.at(t);
         log.t.push_back(t);
         log.x.push_back(d->qpos[ix.qpos_x]);
@@ -168,7 +225,7 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
         const double va = std::hypot(d->qvel[ix.dof_x] - w[0], d->qvel[ix.dof_z] - w[1]);
         wind.update(t + dt, va, d->qpos[ix.qpos_z]);
       }
-      mj_step(m.get(), d.get());
+      mj_step(m, d);
       ++steps;
 
       if (messages.warningCount() > 0) {
@@ -214,16 +271,23 @@ SimResult simulate(const mjModel* model, const AircraftParams& params, const Pla
     }
   }
   fillTubeColumns(plan, &log);
-  const double design_s = res.metrics.design_s;
   res.metrics = computeTrackingMetrics(plan, log, 1.0 / s.log_hz, ticks, sat_t, sat_m, sat_any);
-  res.metrics.controller = toString(cs.type);
-  res.metrics.design_s = design_s;
+  res.metrics.controller = toString(controller.settings().type);
+  res.metrics.design_s = design.designSeconds();
   res.metrics.steps = steps;
   res.metrics.steps_per_s = wall > 0 ? steps / wall : 0;
   res.metrics.real_time_factor = wall > 0 ? steps * dt / wall : 0;
-  const PlanConsistency pc = planConsistency(params, plan);
-  res.metrics.plan_vdot_residual_rms_g = pc.vdot_rms_g;
-  res.metrics.plan_normal_residual_rms_g = pc.normal_rms_g;
+  res.metrics.plan_vdot_residual_rms_g = design.consistency().vdot_rms_g;
+  res.metrics.plan_normal_residual_rms_g = design.consistency().normal_rms_g;
+}
+
+SimResult simulate(const mjModel* model, const AircraftParams& params, const Plan& plan, const SimSettings& s,
+                   const WindSettings& ws, const ControllerSettings& cs) {
+  if (ws.dryden.enabled && !(ws.dryden.sample_hz > 0)) throw SimInputError("the turbulence sample rate must be positive");
+  const TrackingDesign design(model, params, plan, s, cs);
+  SimResult res;
+  Simulator sim(model, s);
+  sim.run(design, params, ws, &res);
   return res;
 }
 

@@ -10,6 +10,10 @@
 
 #include "planner/aircraft_params.h"
 #include "planner/plan.h"
+#include "sim/aircraft_indices.h"
+#include "sim/aircraft_loader.h"
+#include "sim/plan_consistency.h"
+#include "sim/plan_reference.h"
 #include "sim/sim_log.h"
 #include "sim/tracking_controller.h"
 #include "sim/tracking_metrics.h"
@@ -56,9 +60,73 @@ struct SimResult {
   TrackingMetrics metrics;
 };
 
-/// Simulates `plan` on `model` (not modified; copied once). Throws SimInputError for inconsistent
-/// settings and ModelError for a model without the expected elements; everything that happens while
-/// simulating is reported in the status. Installs and restores MuJoCo's hooks and mjcb_passive.
+/// A plan with its tracking controller designed on the nominal model in still air: everything a
+/// simulation of that plan needs that depends neither on the plant nor on the wind. Built once, then
+/// shared read-only by any number of simulations, on any number of threads.
+class TrackingDesign {
+ public:
+  /// Designs `c` for `plan` on `nominal` (copied with the step of `s`; not modified). Throws
+  /// SimInputError for inconsistent settings and ModelError for a model without the expected
+  /// elements; a design that fails is reported by status() and message().
+  TrackingDesign(const mjModel* nominal, const AircraftParams& nominal_params, const Plan& plan,
+                 const SimSettings& s, const ControllerSettings& c);
+  TrackingDesign(const TrackingDesign&) = delete;
+  TrackingDesign& operator=(const TrackingDesign&) = delete;
+
+  /// Ok, or why the design failed (DesignFailed, MujocoWarning, MujocoError).
+  SimStatus status() const { return status_; }
+  const std::string& message() const { return message_; }
+  const Plan& plan() const { return ref_.plan(); }
+  const PlanReference& reference() const { return ref_; }
+  const TrackingController& controller() const { return controller_; }
+  const SimSettings& settings() const { return s_; }
+  const AircraftIndices& indices() const { return ix_; }
+  double timestep() const { return dt_; }          // physics step [s]
+  long stepsPerTick() const { return steps_per_tick_; }
+  long stepsPerLog() const { return steps_per_log_; }
+  long steps() const { return n_steps_; }          // physics steps of one run
+  double designSeconds() const { return design_s_; }
+  /// The plan's own residuals of (1)-(2), on the nominal parameters.
+  const PlanConsistency& consistency() const { return consistency_; }
+
+ private:
+  PlanReference ref_;
+  SimSettings s_;
+  AircraftIndices ix_;
+  double dt_ = 0;
+  long steps_per_tick_ = 0, steps_per_log_ = 0, n_steps_ = 0;
+  TrackingController controller_;  // refers to ref_
+  SimStatus status_ = SimStatus::Ok;
+  std::string message_;
+  double design_s_ = 0;
+  PlanConsistency consistency_;
+};
+
+/// A simulation workspace: one copy of the model (the plant, which a caller may perturb between runs,
+/// e.g. with sim/model_perturbation.h) and one mjData, allocated once and reused by every run.
+/// One per thread; runs on different Simulators may proceed concurrently.
+class Simulator {
+ public:
+  /// Copies `nominal` with the physics step of `s`.
+  Simulator(const mjModel* nominal, const SimSettings& s);
+  /// The plant model the runs step.
+  mjModel* plant() { return m_.get(); }
+  const mjModel* plant() const { return m_.get(); }
+  /// Flies `design` on the plant, whose aerodynamics are `plant_params`, in `wind`, into `out` (its
+  /// log vectors keep their capacity). The controller's commands are clamped to the plant's actuator
+  /// ranges too, which may be narrower than the nominal ones the controller knows. Throws
+  /// SimInputError for inconsistent settings; everything that happens in flight is in out->status.
+  void run(const TrackingDesign& design, const AircraftParams& plant_params, const WindSettings& wind,
+           SimResult* out);
+
+ private:
+  UniqueMjModel m_;
+  UniqueMjData d_;
+};
+
+/// Simulates `plan` on `model` (not modified; copied once): TrackingDesign, then one Simulator run.
+/// Throws SimInputError for inconsistent settings and ModelError for a model without the expected
+/// elements; everything that happens while simulating is reported in the status.
 SimResult simulate(const mjModel* model, const AircraftParams& params, const Plan& plan, const SimSettings& s,
                    const WindSettings& wind, const ControllerSettings& c);
 
