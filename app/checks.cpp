@@ -67,9 +67,17 @@ std::string suggestion(const std::string& name, const nlohmann::json& schema) {
   const bool qualified = name.find('.') != std::string::npos;
   std::string best;
   size_t best_d = std::string::npos;
-  for (const std::string& m : metricNames(schema)) {
+  // in lookup order, so that a tie names the metric an unqualified name would resolve to
+  std::vector<std::string> names;
+  for (const char* g : kGroups) {
+    auto it = schema.find(g);
+    if (it != schema.end()) collect(*it, g, &names);
+  }
+  for (const std::string& m : names) {
     const std::string bare = m.substr(m.find('.') + 1);
-    const size_t d = editDistance(name, qualified ? m : bare);
+    const std::string& other = qualified ? m : bare;
+    // a name missing its unit suffix (max_alpha_e for max_alpha_e_deg) is as good as a typo
+    const size_t d = other.compare(0, name.size(), name) == 0 ? 1 : editDistance(name, other);
     if (d < best_d) {
       best_d = d;
       best = m;
@@ -114,10 +122,12 @@ std::vector<std::string> metricNames(const nlohmann::json& schema) {
 
 Check parseCheck(const std::string& text, const std::string& where, const std::string& key,
                  const nlohmann::json& schema) {
+  auto wrong = [&](const std::string& why) -> ScenarioError {
+    return ScenarioError(where + ": key '" + key + "': check '" + text + "': " + why);
+  };
   auto bad = [&](const std::string& why) -> ScenarioError {
-    return ScenarioError(where + ": key '" + key + "': check '" + text + "': " + why +
-                         " (expected METRIC OP NUMBER, e.g. 'max_alt_dev_m <= 5', with OP one of <=, <, >=, >; "
-                         "abs(METRIC) for the magnitude)");
+    return wrong(why + " (expected METRIC OP NUMBER, e.g. 'max_alt_dev_m <= 5', with OP one of <=, <, >=, >; "
+                       "abs(METRIC) for the magnitude)");
   };
   Check c;
   c.text = text;
@@ -178,12 +188,12 @@ Check parseCheck(const std::string& text, const std::string& where, const std::s
       collect(*j, path, &inside);
       std::string list;
       for (size_t i = 0; i < inside.size() && i < 6; ++i) list += (i ? ", " : "") + inside[i];
-      throw bad("'" + path + "' is a group, not a number; name one of its numbers: " + list);
+      throw wrong("'" + path + "' is a group, not a number; name one of its numbers: " + list);
     }
-    throw bad("'" + path + "' is not a number (it is " + std::string(j->type_name()) + ")");
+    throw wrong("'" + path + "' is not a number (it is " + std::string(j->type_name()) + ")");
   }
   const std::string near = suggestion(name, schema);
-  throw bad("unknown metric '" + name + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
+  throw wrong("unknown metric '" + name + "'" + (near.empty() ? "" : " (did you mean " + near + "?)") +
             "; the metrics are the numbers of summary.json's tracking and planner objects (docs/run.md)");
 }
 

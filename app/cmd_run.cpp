@@ -90,21 +90,17 @@ void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
 
 // ---- one run ----
 
-FlightLog toFlightLog(const SimLog& s) {
-  FlightLog f;
-  f.t = s.t, f.x = s.x, f.alt = s.alt, f.v = s.v, f.gamma = s.gamma, f.theta = s.theta, f.iw = s.iw;
-  f.alpha = s.alpha, f.alpha_e = s.alpha_e, f.thrust = s.thrust, f.torque = s.torque;
-  f.thrust_ff = s.thrust_ff, f.torque_ff = s.torque_ff, f.wind_x = s.wind_x, f.wind_z = s.wind_z;
-  f.x_ref = s.x_ref, f.alt_ref = s.alt_ref, f.v_ref = s.v_ref, f.iw_ref = s.iw_ref;
-  f.gamma_lo = s.gamma_lo, f.gamma_hi = s.gamma_hi;
-  return f;
-}
-
 std::vector<IterationPoint> toIterationPoints(const std::vector<IterationRecord>& records) {
   std::vector<IterationPoint> out;
   for (const IterationRecord& r : records) out.push_back({r.outer, r.inner, r.objective, r.tube_width_max_deg});
   return out;
 }
+
+/// A stage's own outcome that ends the run with `code` (planning or simulation failed).
+struct StageFailure : std::runtime_error {
+  StageFailure(int c, const std::string& m) : std::runtime_error(m), code(c) {}
+  int code;
+};
 
 /// The state of one `tiltwing run`: what has been written, how long each stage took, and how to
 /// record a failure.
@@ -128,9 +124,14 @@ class Run {
   }
   std::vector<std::string> allOutputs() const;
   void removeStale() const;
-  void beginStage(const char* name);
+  /// Starts a stage; `persist` also writes the summary so far to disk, marked incomplete.
+  void beginStage(const char* name, bool persist);
   void endStage(const std::string& detail);
-  nlohmann::json runObject(const std::string& status, int code, const std::string& message) const;
+  nlohmann::json runObject(const std::string& status, int code, const std::string& message,
+                           const nlohmann::json& extra_stage = nlohmann::json()) const;
+  /// Runs a stage's body; a failure is recorded (fail()) and its exit code returned, else -1.
+  template <class Body>
+  int guarded(Body&& body);
   void armLastWords();
   int fail(int code, const std::string& message);
   void writeJunitIfAsked();
@@ -166,10 +167,20 @@ void Run::removeStale() const {
   }
 }
 
-void Run::beginStage(const char* name) {
+void Run::beginStage(const char* name, bool persist) {
   stage_ = name;
   stage_start_ = Clock::now();
   armLastWords();
+  if (!persist) return;
+  // on disk between stages, so that even a crash (or kill -9) leaves a summary saying how far it got
+  nlohmann::json s = summary_;
+  s["run"] = runObject("incomplete", kExitInternal,
+                       "the run had not finished: it was in its " + stage_ + " stage when this was written");
+  s["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "the run had not finished");
+  nlohmann::json a = artifacts_;
+  a["summary"] = file("summary.json");
+  s["artifacts"] = a;
+  writeSummary(out_, s);
 }
 
 void Run::endStage(const std::string& detail) {
@@ -180,7 +191,8 @@ void Run::endStage(const std::string& detail) {
   std::cerr << line << std::endl;
 }
 
-nlohmann::json Run::runObject(const std::string& status, int code, const std::string& message) const {
+nlohmann::json Run::runObject(const std::string& status, int code, const std::string& message,
+                              const nlohmann::json& extra_stage) const {
   nlohmann::json r;
   r["status"] = status;
   r["exit_code"] = code;
@@ -188,7 +200,9 @@ nlohmann::json Run::runObject(const std::string& status, int code, const std::st
   if (!message.empty()) r["message"] = message;
   r["controller"] = toString(controller_.type);
   r["stages"] = stages_;
-  r["wall_s"] = jsonNumber(seconds(start_));
+  if (!extra_stage.is_null()) r["stages"].push_back(extra_stage);
+  // a summary prepared in advance cannot know when the run will stop
+  if (status != "interrupted" && status != "incomplete") r["wall_s"] = jsonNumber(seconds(start_));
   return r;
 }
 
@@ -242,7 +256,7 @@ int Run::fail(int code, const std::string& message) {
 }
 
 void Run::renderVideoStage(const mjModel* model, const Plan& plan, const FlightLog& log) {
-  beginStage("video");
+  beginStage("video", true);
   VideoSettings vs = render_.video_settings;
   vs.controller = toString(controller_.type);
   const std::string path = file("transition.mp4");
@@ -264,7 +278,7 @@ void Run::renderVideoStage(const mjModel* model, const Plan& plan, const FlightL
 }
 
 void Run::figuresStage(const PlanResult& r, const FlightLog& log) {
-  beginStage("figures");
+  beginStage("figures", true);
   const std::string dir = file("figures");
   nlohmann::json figs = nlohmann::json::object();
   std::vector<std::string> written;
@@ -281,6 +295,30 @@ void Run::figuresStage(const PlanResult& r, const FlightLog& log) {
   for (const std::string& w : written) figs[fs::path(w).stem().string()] = w;
   artifacts_["figures"] = figs;
   endStage(std::to_string(written.size()) + " PNG figures -> " + dir + "/");
+}
+
+template <class Body>
+int Run::guarded(Body&& body) {
+  try {
+    body();
+    return -1;
+  } catch (const StageFailure& e) {
+    return fail(e.code, e.what());
+  } catch (const RenderSettingsError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const ScenarioError& e) {  // settings only the simulator checks
+    return fail(kExitBadInput, e.what());
+  } catch (const ModelError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const GlError& e) {
+    return fail(kExitOutputFailed, std::string(e.what()) +
+                                       " (the video and figures need Mesa's off-screen renderer, libosmesa6; "
+                                       "--no-video --no-figures skips them)");
+  } catch (const OutputError& e) {
+    return fail(kExitOutputFailed, e.what());
+  } catch (const std::exception& e) {
+    return fail(kExitInternal, std::string("internal error: ") + e.what());
+  }
 }
 
 int Run::execute() {
@@ -304,95 +342,77 @@ int Run::execute() {
                               : std::string("no video, "))
             << (render_.figures ? "figures, " : "no figures, ") << sc_.checks.size() << " checks" << std::endl;
 
-  // ---- plan ----
-  beginStage("plan");
-  const PlanResult plan = runPlanStage(sc_, params);  // PlannerInputError: bad input, nothing written
+  // ---- plan: bad input (PlannerInputError) leaves the folder untouched ----
+  beginStage("plan", false);
+  const PlanResult plan = runPlanStage(sc_, params);
   summary_["planner"] = plannerSummary(plan, sc_);
-  try {
+  int code = guarded([&] {
     removeStale();
-    if (!usable(plan.status)) return fail(kExitPlanFailed, planFailureMessage(plan, sc_));
+    if (!usable(plan.status)) throw StageFailure(kExitPlanFailed, planFailureMessage(plan, sc_));
     writePlanCsv(plan.plan, file("plan.csv"));
-  } catch (const OutputError& e) {
-    return fail(kExitOutputFailed, e.what());
-  }
-  artifacts_["plan_csv"] = file("plan.csv");
-  endStage(std::string(toString(plan.status)) + ", " + std::to_string(plan.plan.size()) + " points, t_f " +
-           fmt("%.2f", plan.duration) + " s -> " + file("plan.csv"));
+    artifacts_["plan_csv"] = file("plan.csv");
+    endStage(std::string(toString(plan.status)) + ", " + std::to_string(plan.plan.size()) + " points, t_f " +
+             fmt("%.2f", plan.duration) + " s -> " + file("plan.csv"));
+  });
+  if (code >= 0) return code;
 
-  // ---- sim ----
-  beginStage("sim");
+  // ---- sim; the checks need only the planner and tracking objects: evaluated here, reported last ----
   SimResult sim;
-  try {
+  code = guarded([&] {
+    beginStage("sim", true);
     sim = runSimStage(sc_, plan.plan, controller_);
-  } catch (const ScenarioError& e) {
-    return fail(kExitBadInput, e.what());
-  } catch (const ModelError& e) {
-    return fail(kExitBadInput, e.what());
-  }
-  summary_["tracking"] = trackingSummary(sim, sc_, file("plan.csv"));
-  if (sim.status != SimStatus::Ok) {
-    return fail(kExitSimFailed, sc_.file + ": simulation failed (" + toString(sim.status) + "): " + sim.message +
-                                    "; sim.csv not written");
-  }
-  try {
-    writeSimCsv(sim.log, file("sim.csv"));
-  } catch (const std::exception& e) {
-    return fail(kExitOutputFailed, e.what());
-  }
-  artifacts_["sim_csv"] = file("sim.csv");
-  // the checks need only the planner and tracking objects: evaluate them now, report them last
-  for (const Check& c : sc_.checks) results_.push_back(evaluateCheck(c, summary_));
-  evaluated_ = true;
-  summary_["checks"] = checksSummary(sc_.checks, results_, "");
-  endStage(std::string(toString(sim.status)) + ", " + std::to_string(sim.log.size()) + " rows, " +
-           fmt("%.2f", sim.metrics.duration_s) + " s simulated, max alt dev " + fmt("%.2f", sim.metrics.max_alt_dev_m) +
-           " m -> " + file("sim.csv"));
-
-  // ---- video and figures: OSMesa failures and unwritable files are output failures ----
-  const FlightLog log = toFlightLog(sim.log);
-  for (const bool video : {true, false}) {
-    if (video ? !render_.video : !render_.figures) continue;
-    try {
-      if (video) {
-        renderVideoStage(model.get(), plan.plan, log);
-      } else {
-        figuresStage(plan, log);
-      }
-    } catch (const RenderSettingsError& e) {
-      return fail(kExitBadInput, e.what());
-    } catch (const GlError& e) {
-      return fail(kExitOutputFailed, std::string(e.what()) +
-                                         " (the video and figures need Mesa's off-screen renderer, libosmesa6; "
-                                         "--no-video --no-figures skips them)");
-    } catch (const OutputError& e) {
-      return fail(kExitOutputFailed, e.what());
+    summary_["tracking"] = trackingSummary(sim, sc_, file("plan.csv"));
+    if (sim.status != SimStatus::Ok) {
+      throw StageFailure(kExitSimFailed, sc_.file + ": simulation failed (" + toString(sim.status) + "): " +
+                                             sim.message + "; sim.csv not written");
     }
+    writeSimCsv(sim.log, file("sim.csv"));
+    artifacts_["sim_csv"] = file("sim.csv");
+    for (const Check& c : sc_.checks) results_.push_back(evaluateCheck(c, summary_));
+    evaluated_ = true;
+    summary_["checks"] = checksSummary(sc_.checks, results_, "");
+    endStage(std::string(toString(sim.status)) + ", " + std::to_string(sim.log.size()) + " rows, " +
+             fmt("%.2f", sim.metrics.duration_s) + " s simulated, max alt dev " +
+             fmt("%.2f", sim.metrics.max_alt_dev_m) + " m -> " + file("sim.csv"));
+  });
+  if (code >= 0) return code;
+
+  // ---- video, then figures (render's FlightLog is the simulator's SimLog) ----
+  const FlightLog& log = sim.log;
+  if (render_.video) {
+    code = guarded([&] { renderVideoStage(model.get(), plan.plan, log); });
+    if (code >= 0) return code;
+  }
+  if (render_.figures) {
+    code = guarded([&] { figuresStage(plan, log); });
+    if (code >= 0) return code;
   }
 
   // ---- summary: junit first, so that summary.json lists it; summary.json last ----
-  beginStage("summary");
-  const int code = std::any_of(results_.begin(), results_.end(), [](const CheckResult& r) { return !r.passed; })
-                       ? kExitChecksFailed : kExitOk;
-  try {
+  const bool failed_check =
+      std::any_of(results_.begin(), results_.end(), [](const CheckResult& r) { return !r.passed; });
+  code = failed_check ? kExitChecksFailed : kExitOk;
+  const int failure = guarded([&] {
+    beginStage("summary", false);
     writeJunitIfAsked();
     artifacts_["summary"] = file("summary.json");
-    stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
-    summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "");
+    summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
+                                {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
     summary_["artifacts"] = artifacts_;
     writeSummary(out_, summary_);
-  } catch (const OutputError& e) {
-    stages_.erase(stages_.size() - 1);
-    return fail(kExitOutputFailed, e.what());
-  }
-  guard_->setLastWords("", "");
+  });
+  if (failure >= 0) return failure;
+  guard_->setLastWords("", "");  // the summary on disk is final
+  stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
   printCheckTable(results_, std::cerr);
   std::string times;
-  for (const auto& s : stages_) {
-    times += (times.empty() ? "" : ", ") + s.at("stage").get<std::string>() + " " +
-             fmt("%.2f", s.at("wall_s").get<double>()) + " s";
+  for (const auto& st : stages_) {
+    times += (times.empty() ? "" : ", ") + st.at("stage").get<std::string>() + " " +
+             fmt("%.2f", st.at("wall_s").get<double>()) + " s";
   }
   std::cerr << "[run] done in " << fmt("%.1f", seconds(start_)) << " s (" << times << "); " << file("summary.json")
-            << " lists " << artifacts_.size() << " artifacts" << (code ? "; exit 1: a check failed" : "") << "\n";
+            << " lists " << artifacts_.size() << " artifacts" << (failed_check ? "; exit 1: a check failed" : "")
+            << "\n";
   return code;
 }
 

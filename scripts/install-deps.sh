@@ -10,7 +10,7 @@ PKGS=(
   ffmpeg libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libnlopt-cxx-dev
   coinor-libipopt-dev coinor-libclp-dev libglpk-dev libsdp-dev
-  libyaml-cpp-dev nlohmann-json3-dev
+  libyaml-cpp-dev nlohmann-json3-dev libxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
