@@ -123,7 +123,7 @@ class Run {
     return (fs::path(out_) / "figures" / (std::string(stem) + ".png")).string();
   }
   std::vector<std::string> allOutputs() const;
-  void removeStale() const;
+  void removeStale();
   /// Starts a stage; `persist` also writes the summary so far to disk, marked incomplete.
   void beginStage(const char* name, bool persist);
   void endStage(const std::string& detail);
@@ -148,6 +148,7 @@ class Run {
   nlohmann::json summary_, artifacts_, stages_;
   std::vector<CheckResult> results_;
   bool evaluated_ = false;
+  bool touched_ = false;  // the previous run's files are gone: this run owns the folder
 };
 
 std::vector<std::string> Run::allOutputs() const {
@@ -157,10 +158,28 @@ std::vector<std::string> Run::allOutputs() const {
   return v;
 }
 
-// the folder must never mix two runs: a previous run's files go before this one writes any
-void Run::removeStale() const {
+// the folder must never mix two runs: a previous run's files go before this one writes any, and so
+// do the temporaries of one that was killed outright (SIGKILL, power loss)
+void Run::removeStale() {
+  touched_ = true;
+  std::vector<std::string> stale;
   for (const std::string& f : allOutputs()) {
-    if (f == junit_) continue;  // written (or replaced) at the end of every run that gets that far
+    if (f != junit_) stale.push_back(f);  // the JUnit file is replaced at the end of every run that gets that far
+  }
+  for (const std::string& dir : {out_, file("figures")}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      const size_t tmp = name.find(".tmp.");
+      if (tmp == std::string::npos || name.find_first_not_of("0123456789", tmp + 5) != std::string::npos) continue;
+      for (const std::string& f : allOutputs()) {
+        if (fs::path(f).parent_path() == it->path().parent_path() && fs::path(f).filename() == name.substr(0, tmp)) {
+          stale.push_back(it->path().string());
+        }
+      }
+    }
+  }
+  for (const std::string& f : stale) {
     std::error_code ec;
     fs::remove(f, ec);
     if (ec) throw OutputError(f + ": cannot remove the previous run's file: " + ec.message());
@@ -174,13 +193,13 @@ void Run::beginStage(const char* name, bool persist) {
   if (!persist) return;
   // on disk between stages, so that even a crash (or kill -9) leaves a summary saying how far it got
   nlohmann::json s = summary_;
-  s["run"] = runObject("incomplete", kExitInternal,
+  s["run"] = runObject("incomplete", 0,
                        "the run had not finished: it was in its " + stage_ + " stage when this was written");
   s["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "the run had not finished");
   nlohmann::json a = artifacts_;
   a["summary"] = file("summary.json");
   s["artifacts"] = a;
-  writeSummary(out_, s);
+  guard_->deferred([&] { writeSummary(out_, s); });
 }
 
 void Run::endStage(const std::string& detail) {
@@ -195,8 +214,10 @@ nlohmann::json Run::runObject(const std::string& status, int code, const std::st
                               const nlohmann::json& extra_stage) const {
   nlohmann::json r;
   r["status"] = status;
-  r["exit_code"] = code;
-  r["failed_stage"] = status == "ok" ? nlohmann::json() : nlohmann::json(stage_);
+  r["exit_code"] = status == "incomplete" ? nlohmann::json() : nlohmann::json(code);  // not exited yet
+  const bool stopped = status == "failed" || status == "interrupted";
+  r["failed_stage"] = stopped ? nlohmann::json(stage_) : nlohmann::json();
+  if (status == "incomplete") r["current_stage"] = stage_;
   if (!message.empty()) r["message"] = message;
   r["controller"] = toString(controller_.type);
   r["stages"] = stages_;
@@ -206,9 +227,14 @@ nlohmann::json Run::runObject(const std::string& status, int code, const std::st
   return r;
 }
 
-// what summary.json says if a signal stops the run during the current stage
+// what summary.json says if a signal stops the run during the current stage; nothing before the
+// run has touched the folder (an interrupted plan leaves the previous run's files as they were)
 void Run::armLastWords() {
   if (!guard_) return;
+  if (!touched_) {
+    guard_->setLastWords("", "");
+    return;
+  }
   nlohmann::json s = summary_;
   s["run"] = runObject("interrupted", kExitInterrupted, "interrupted during the " + stage_ + " stage");
   s["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "interrupted before the checks");
@@ -244,14 +270,21 @@ int Run::fail(int code, const std::string& message) {
   summary_["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "the " + stage_ + " stage failed");
   artifacts_["summary"] = file("summary.json");
   summary_["artifacts"] = artifacts_;
-  try {
-    writeSummary(out_, summary_);
-    std::cerr << "[run] " << stage_ << " failed (exit " << code << "); kept the complete files of earlier stages; "
-              << file("summary.json") << " records the failure\n";
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << " (no summary.json)\n";
+  auto write = [&] {
+    try {
+      writeSummary(out_, summary_);
+      std::cerr << "[run] " << stage_ << " failed (exit " << code << "); kept the complete files of earlier stages; "
+                << file("summary.json") << " records the failure\n";
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << " (no summary.json)\n";
+    }
+    if (guard_) guard_->setLastWords("", "");  // the summary on disk is final
+  };
+  if (guard_) {
+    guard_->deferred(write);
+  } else {
+    write();
   }
-  if (guard_) guard_->setLastWords("", "");  // the summary on disk is final
   return code;
 }
 
@@ -348,6 +381,7 @@ int Run::execute() {
   summary_["planner"] = plannerSummary(plan, sc_);
   int code = guarded([&] {
     removeStale();
+    armLastWords();
     if (!usable(plan.status)) throw StageFailure(kExitPlanFailed, planFailureMessage(plan, sc_));
     writePlanCsv(plan.plan, file("plan.csv"));
     artifacts_["plan_csv"] = file("plan.csv");
@@ -394,15 +428,17 @@ int Run::execute() {
   code = failed_check ? kExitChecksFailed : kExitOk;
   const int failure = guarded([&] {
     beginStage("summary", false);
-    writeJunitIfAsked();
-    artifacts_["summary"] = file("summary.json");
-    summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
-                                {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
-    summary_["artifacts"] = artifacts_;
-    writeSummary(out_, summary_);
+    guard_->deferred([&] {
+      writeJunitIfAsked();
+      artifacts_["summary"] = file("summary.json");
+      summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
+                                  {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
+      summary_["artifacts"] = artifacts_;
+      writeSummary(out_, summary_);
+      guard_->setLastWords("", "");  // the summary on disk is final
+    });
   });
   if (failure >= 0) return failure;
-  guard_->setLastWords("", "");  // the summary on disk is final
   stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
   printCheckTable(results_, std::cerr);
   std::string times;

@@ -30,7 +30,7 @@ extern "C" void recordSignal(int sig) { g_caught.store(sig); }
 
 struct InterruptGuard::Impl {
   std::vector<std::string> temporaries;
-  std::mutex mu;  // guards path and text
+  std::recursive_mutex mu;  // guards path and text; held by deferred() so the cleanup waits
   std::string path, text;
   sigset_t set{}, old_mask{};
   struct sigaction old_int {}, old_term {};
@@ -47,7 +47,7 @@ struct InterruptGuard::Impl {
   }
 
   [[noreturn]] void cleanUpAndExit(int sig) {
-    std::lock_guard<std::mutex> lock(mu);  // never released: the process ends here
+    std::lock_guard<std::recursive_mutex> lock(mu);  // never released: the process ends here
     std::fprintf(stderr, "\ntiltwing: %s received: stopping; partial files removed, complete ones kept\n",
                  sig == SIGINT ? "SIGINT" : "SIGTERM");
     for (const std::string& t : temporaries) ::unlink(t.c_str());
@@ -90,9 +90,14 @@ InterruptGuard::~InterruptGuard() {
 }
 
 void InterruptGuard::setLastWords(const std::string& path, const std::string& text) {
-  std::lock_guard<std::mutex> lock(impl_->mu);
+  std::lock_guard<std::recursive_mutex> lock(impl_->mu);
   impl_->path = path;
   impl_->text = text;
+}
+
+void InterruptGuard::deferred(const std::function<void()>& fn) {
+  std::lock_guard<std::recursive_mutex> lock(impl_->mu);
+  fn();
 }
 
 }  // namespace tiltwing

@@ -2,6 +2,7 @@
 // being written, leave a summary that says where the run stopped, and exit with code 130.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,10 @@ class InterruptGuard {
 
   /// The file to write (atomically) with `text` if the run is interrupted from now on; empty: none.
   void setLastWords(const std::string& path, const std::string& text);
+
+  /// Runs `fn` with interruption deferred until it returns: for writes that the cleanup would
+  /// race with (the same file's temporary). `fn` may call setLastWords().
+  void deferred(const std::function<void()>& fn);
 
  private:
   struct Impl;

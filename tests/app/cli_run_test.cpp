@@ -286,6 +286,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   const nlohmann::json j = readJson(out_ + "/summary.json");
   EXPECT_EQ(j.at("run").at("status"), "checks_failed");
   EXPECT_EQ(j.at("run").at("exit_code"), 1);
+  EXPECT_TRUE(j.at("run").at("failed_stage").is_null()) << "every stage succeeded";
   const auto& c = j.at("checks");
   EXPECT_EQ(c.at("verdict"), "fail");
   EXPECT_EQ(c.at("failed"), 3);
@@ -430,26 +431,32 @@ TEST_F(CliRun, GlContextFailureIsExitFiveNamingOsmesa) {
   EXPECT_NE(j.at("run").at("message").get<std::string>().find("OSMesa"), std::string::npos);
 }
 
-TEST_F(CliRun, InterruptDuringTheVideoExits130WithoutPartialFiles) {
-  const std::string log = dir_ + "/stderr.txt";
-  // a slow video (720p at half speed) so that the signal lands while it renders
-  const std::string cmd = "exec '" + kBinary + "' run '" + scenario() + "' --out '" + out_ +
+// starts a slow render (720p at half speed) and sends `sig` once a few frames are encoded; returns
+// the wait status
+int signalDuringTheVideo(const std::string& scenario, const std::string& out, const std::string& log, int sig) {
+  const std::string cmd = "exec '" + kBinary + "' run '" + scenario + "' --out '" + out +
                           "' --width 1280 --height 720 --speed 0.5 --no-figures >/dev/null 2>'" + log + "'";
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) return -1;
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // wait for the render's progress bar, then for a few frames to be encoded
+  // the render's progress bar, then a few frames
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (slurp(log).find("render ") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  ::kill(pid, SIGINT);
+  ::kill(pid, sig);
   int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  if (::waitpid(pid, &status, 0) != pid) return -1;
+  return status;
+}
+
+TEST_F(CliRun, InterruptDuringTheVideoExits130WithoutPartialFiles) {
+  const std::string log = dir_ + "/stderr.txt";
+  const int status = signalDuringTheVideo(scenario(), out_, log, SIGINT);
   const std::string err = slurp(log);
   ASSERT_TRUE(WIFEXITED(status)) << err;
   EXPECT_EQ(WEXITSTATUS(status), 130) << err;
@@ -462,6 +469,25 @@ TEST_F(CliRun, InterruptDuringTheVideoExits130WithoutPartialFiles) {
   EXPECT_EQ(j.at("run").at("failed_stage"), "video");
   EXPECT_EQ(j.at("run").at("exit_code"), 130);
   EXPECT_FALSE(j.at("artifacts").contains("video"));
+}
+
+TEST_F(CliRun, KilledRunLeavesAnIncompleteSummaryAndTheNextRunClearsItsTemporary) {
+  const std::string log = dir_ + "/stderr.txt";
+  const int status = signalDuringTheVideo(scenario(), out_, log, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status)) << slurp(log);
+  // nothing can clean up after SIGKILL: the video's temporary stays, under its temporary name
+  std::set<std::string> files = filesUnder(out_);
+  EXPECT_TRUE(anyTemporary(files));
+  EXPECT_TRUE(files.count("plan.csv") && files.count("sim.csv") && files.count("summary.json"));
+  EXPECT_FALSE(files.count("transition.mp4"));
+  const nlohmann::json j = readJson(out_ + "/summary.json");
+  EXPECT_EQ(j.at("run").at("status"), "incomplete");
+  EXPECT_EQ(j.at("run").at("current_stage"), "video");
+  EXPECT_TRUE(j.at("run").at("exit_code").is_null());
+  // the next run into the folder removes it with the previous run's files
+  const Result r = run("run " + scenario() + " --out " + out_ + " --no-video --no-figures");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
 }
 
 }  // namespace
