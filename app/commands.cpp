@@ -1,11 +1,13 @@
 #include "app/commands.h"
 
+#include <csignal>
 #include <iostream>
 
 #include "app/cli.h"
 #include "app/exit_codes.h"
 #include "app/yaml_reader.h"
 #include "planner/atomic_file.h"
+#include "planner/cancellation.h"
 #include "planner/path.h"
 #include "planner/plan_csv.h"
 #include "planner/planner.h"
@@ -24,6 +26,14 @@ const std::vector<Command>& commands() {
        "                      [--camera side|chase|wide] [--width W] [--height H] [--fps N] [--crf N]\n"
        "                      [--speed auto|FACTOR] [--video-seconds S]",
        runRun},
+      {"batch", "Monte Carlo robustness: fly many gust and model-error samples of one plan, per controller",
+       "tiltwing batch SCENARIO [--samples N] [--seed S] [--out DIR] [--threads T] [--controllers open_loop,tvlqr]\n"
+       "                        [--first-sample K] [--plan FILE] [--no-figures] [--max-failure-rate R]",
+       runBatch},
+      {"tune", "tune the tvlqr weights with NLopt (derivative-free) on a fixed set of gust samples",
+       "tiltwing tune SCENARIO [--samples N] [--seed S] [--out FILE.yaml] [--threads T] [--max-evals N]\n"
+       "                       [--algorithm bobyqa|cobyla] [--validation-samples N] [--plan FILE]",
+       runTune},
   };
   return list;
 }
@@ -55,6 +65,13 @@ int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kExitInternal;
+  } catch (const Cancelled& c) {
+    // a stop is not a failure: the files written so far are complete, the temporaries are gone
+    const int sig = cancelSignal();
+    std::cerr << "tiltwing " << cmd.name << ": interrupted"
+              << (sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : "") << " during " << c.where()
+              << "; complete files kept, no partial file left\n";
+    return kExitInterrupted;
   }
 }
 

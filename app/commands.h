@@ -23,5 +23,7 @@ int runGuarded(const Command& cmd, const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runSim(const std::vector<std::string>& args);
 int runRun(const std::vector<std::string>& args);
+int runBatch(const std::vector<std::string>& args);
+int runTune(const std::vector<std::string>& args);
 
 }  // namespace tiltwing

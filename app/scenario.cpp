@@ -155,6 +155,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   YamlMap m(root, file, "");
   Scenario sc;
   sc.file = file;
+  sc.includes = m.mergeIncludes("include", fs::path(file).parent_path().string());
   sc.name = m.string("name", fs::path(file).stem().string());
   sc.description = m.string("description", "");
   const fs::path base = fs::path(file).parent_path();
@@ -175,6 +176,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   if (sc.output.dir.empty()) sc.output.dir = "out/" + sc.name;
   parseSimSections(m, &sc);
   parseRunSections(m, &sc);
+  parseBatchSections(m, &sc);
   m.finish();
   return sc;
 }

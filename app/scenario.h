@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "app/batch_settings.h"
 #include "app/checks.h"
 #include "app/render_settings.h"
 #include "app/yaml_reader.h"
@@ -34,6 +35,9 @@ struct Scenario {
   WindSettings wind;               // section `wind`
   RenderSettings render;           // section `render` (app/scenario_render.cpp)
   std::vector<Check> checks;       // section `checks` (app/scenario_render.cpp, app/checks.h)
+  BatchSettings batch;             // section `batch` (app/scenario_batch.cpp)
+  TuneSettings tune;               // section `tune` (app/scenario_batch.cpp)
+  std::vector<std::string> includes;  // files merged by `include` (sections only; yaml_reader.h)
 };
 
 /// Reads the simulator's sections `sim`, `controller` and `wind` into `sc` (app/scenario_sim.cpp).
@@ -42,6 +46,10 @@ void parseSimSections(YamlMap& root, Scenario* sc);
 /// Reads the sections only `tiltwing run` uses, `render` and `checks`, into `sc` (app/scenario_render.cpp);
 /// call after the planner's and simulator's sections, which the checks' metrics depend on.
 void parseRunSections(YamlMap& root, Scenario* sc);
+
+/// Reads the sections of `tiltwing batch` and `tiltwing tune`, `batch` and `tune`, into `sc`
+/// (app/scenario_batch.cpp); call after the simulator's sections, whose wind the batch varies.
+void parseBatchSections(YamlMap& root, Scenario* sc);
 
 /// Reads and validates a scenario file; throws ScenarioError naming the file, line and key.
 Scenario loadScenario(const std::string& file);

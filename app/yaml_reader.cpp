@@ -38,15 +38,77 @@ std::string YamlMap::keyPath(const char* key) const {
   return path_.empty() ? std::string(key) : path_ + "." + key;
 }
 
+const std::string& YamlMap::fileOf(const char* key) const {
+  auto it = key ? origin_.find(key) : origin_.end();
+  return it == origin_.end() ? file_ : it->second;
+}
+
 void YamlMap::fail(const char* key, const std::string& reason) const {
   const YAML::Node& c = node_;
   YAML::Node n = key && c[key] ? c[key] : c;
-  throw ScenarioError(where(n) + ": key '" + keyPath(key) + "': " + reason);
+  const YAML::Mark m = n.Mark();
+  const std::string& file = fileOf(key && c[key] ? key : nullptr);
+  throw ScenarioError((m.line < 0 ? file : file + ":" + std::to_string(m.line + 1)) + ": key '" + keyPath(key) +
+                      "': " + reason);
 }
 
 bool YamlMap::has(const char* key) const {
   const YAML::Node& c = node_;
   return static_cast<bool>(c[key]);
+}
+
+bool YamlMap::isMap(const char* key) const {
+  const YAML::Node& c = node_;
+  return c[key] && c[key].IsMap();
+}
+
+std::vector<std::string> YamlMap::mergeIncludes(const char* key, const std::string& base_dir) {
+  YAML::Node n = get(key);
+  std::vector<std::string> paths;
+  if (!n) return paths;
+  std::vector<std::string> files;
+  if (n.IsScalar()) {
+    files.push_back(n.Scalar());
+  } else if (n.IsSequence() && n.size() > 0) {
+    for (const auto& e : n) {
+      if (!e.IsScalar()) fail(key, "expected a file name or a list of file names");
+      files.push_back(e.Scalar());
+    }
+  } else {
+    fail(key, "expected a file name or a non-empty list of file names");
+  }
+  const std::string include_line = where(n);
+  for (const std::string& name : files) {
+    const std::string path = name.empty() || name[0] == '/' || base_dir.empty() ? name : base_dir + "/" + name;
+    YAML::Node inc;
+    try {
+      inc = YAML::LoadFile(path);
+    } catch (const YAML::BadFile&) {
+      fail(key, "cannot open included file '" + path + "'");
+    } catch (const YAML::ParserException& e) {
+      throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    }
+    if (!inc || inc.IsNull()) fail(key, "included file '" + path + "' is empty");
+    YamlMap checked(inc, path, "");  // a mapping without duplicate keys
+    for (const auto& kv : inc) {
+      const std::string k = kv.first.Scalar();
+      const std::string at = path + ":" + std::to_string(kv.first.Mark().line + 1);
+      if (k == key) throw ScenarioError(at + ": an included file cannot include others");
+      if (!kv.second.IsMap()) {
+        throw ScenarioError(at + ": key '" + k + "': an included file holds sections (mappings) only");
+      }
+      const YAML::Node& c = node_;
+      if (c[k]) {
+        const std::string other = fileOf(k.c_str()) + ":" + std::to_string(c[k].Mark().line + 1);
+        throw ScenarioError(at + ": section '" + k + "' is also given in " + other + " (included from " +
+                            include_line + "); give it once");
+      }
+      node_[k] = kv.second;
+      origin_[k] = path;
+    }
+    paths.push_back(path);
+  }
+  return paths;
 }
 
 YAML::Node YamlMap::get(const char* key) {
@@ -60,17 +122,35 @@ YAML::Node YamlMap::get(const char* key) {
 double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) throw ScenarioError(where(n) + ": key '" + key + "': expected a number");
   const std::string& s = n.Scalar();
+  // YAML's own spellings of NaN and infinity (.nan, .inf, -.Inf, ...) and strtod's (nan, inf, 1e999)
+  const std::string bare = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
+  static const char* const kNonFinite[] = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF"};
+  for (const char* w : kNonFinite) {
+    if (bare == w) {
+      throw ScenarioError(where(n) + ": key '" + key + "': must be a finite number, got '" + s +
+                          "' (NaN and infinity are not allowed)");
+    }
+  }
   double v = 0;
   size_t used = 0;
+  bool overflow = false;
   try {
     v = std::stod(s, &used);
+  } catch (const std::out_of_range&) {
+    overflow = true;  // beyond +-1.8e308, or a denormal underflow
   } catch (const std::exception&) {
     used = 0;
+  }
+  if (overflow) {
+    throw ScenarioError(where(n) + ": key '" + key + "': the number '" + s + "' is out of the range of a double");
   }
   if (used == 0 || used != s.size()) {
     throw ScenarioError(where(n) + ": key '" + key + "': expected a number, got '" + s + "'");
   }
-  if (!std::isfinite(v)) throw ScenarioError(where(n) + ": key '" + key + "': must be finite, got '" + s + "'");
+  if (!std::isfinite(v)) {
+    throw ScenarioError(where(n) + ": key '" + key + "': must be a finite number, got '" + s +
+                        "' (NaN and infinity are not allowed)");
+  }
   return v;
 }
 
@@ -92,7 +172,9 @@ long YamlMap::integer(const char* key, long def, long lo, long hi) {
   if (!n) return def;
   const double v = toNumber(n, keyPath(key));
   if (v != std::floor(v) || std::fabs(v) > 9e15) fail(key, "expected a whole number, got " + n.Scalar());
-  if (v < lo || v > hi) fail(key, "value " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]");
+  if (v < lo || v > hi) {
+    fail(key, "value " + n.Scalar() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
   return static_cast<long>(v);
 }
 
@@ -184,7 +266,7 @@ std::optional<YamlMap> YamlMap::map(const char* key) {
   YAML::Node n = get(key);
   if (!n) return std::nullopt;
   if (!n.IsMap()) fail(key, "expected a mapping of keys");
-  return YamlMap(n, file_, keyPath(key));
+  return YamlMap(n, fileOf(key), keyPath(key));
 }
 
 YamlMap YamlMap::requireMap(const char* key) {
@@ -198,7 +280,7 @@ std::vector<YamlMap> YamlMap::mapList(const char* key) {
   if (!n) return out;
   if (!n.IsSequence()) fail(key, "expected a list");
   for (size_t i = 0; i < n.size(); ++i) {
-    out.emplace_back(n[i], file_, keyPath(key) + "[" + std::to_string(i) + "]");
+    out.emplace_back(n[i], fileOf(key), keyPath(key) + "[" + std::to_string(i) + "]");
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -32,6 +33,8 @@ class YamlMap {
   YamlMap(YAML::Node node, std::string file, std::string path);
 
   bool has(const char* key) const;
+  /// True when `key` is present and holds a mapping (e.g. a distribution rather than a number).
+  bool isMap(const char* key) const;
   /// Optional number in [lo, hi]; finite by construction.
   double number(const char* key, double def, double lo, double hi);
   /// Required number in [lo, hi].
@@ -55,6 +58,14 @@ class YamlMap {
   /// Optional list of numeric lists (e.g. waypoints), each with `size` entries.
   std::vector<std::vector<double>> numberTable(const char* key, size_t size, double lo, double hi);
 
+  /// Merges the sections of the files named by `key` (one file or a list; relative to `base_dir`)
+  /// into this map, before anything else is read. An included file holds mapping sections only
+  /// (e.g. `controller:`), no scalars and no `include` of its own; a section given both here and
+  /// in an included file (or in two included files) is an error naming both places. Errors inside
+  /// an included section name the included file.
+  /// Returns the included files' paths.
+  std::vector<std::string> mergeIncludes(const char* key, const std::string& base_dir);
+
   /// Errors for every key that was never read.
   void finish() const;
 
@@ -67,12 +78,15 @@ class YamlMap {
  private:
   YAML::Node get(const char* key);
   std::string where(const YAML::Node& n) const;
+  /// The file a key's value was written in: an included file, or this map's own.
+  const std::string& fileOf(const char* key) const;
   std::string keyPath(const char* key) const;
   double toNumber(const YAML::Node& n, const std::string& key) const;
 
   YAML::Node node_;
   std::string file_, path_;
   std::set<std::string> used_;
+  std::map<std::string, std::string> origin_;  // included sections: key -> file
 };
 
 /// Parses a YAML file; syntax errors become ScenarioError with file and line.

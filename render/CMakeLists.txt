@@ -2,6 +2,7 @@
 # Owns OpenGL, OSMesa, libav and libpng; depends on sim/ only for the model loader.
 add_library(tiltwing_render
   async_encoder.cpp
+  batch_figures.cpp
   camera_rig.cpp
   figure_canvas.cpp
   figures.cpp

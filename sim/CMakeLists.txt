@@ -4,6 +4,8 @@ add_library(tiltwing_sim
   aerodynamics.cpp
   aircraft_indices.cpp
   aircraft_loader.cpp
+  model_check.cpp
+  model_perturbation.cpp
   mujoco_messages.cpp
   plan_consistency.cpp
   plan_reference.cpp
@@ -11,6 +13,7 @@ add_library(tiltwing_sim
   simulator.cpp
   tracking_controller.cpp
   tracking_metrics.cpp
+  tube_excursion.cpp
   wind.cpp
 )
 target_include_directories(tiltwing_sim PUBLIC ${PROJECT_SOURCE_DIR})

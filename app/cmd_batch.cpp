@@ -1,0 +1,240 @@
+// tiltwing batch SCENARIO [--samples N] [--seed S] [--out DIR] [--threads T] [--controllers A,B]
+//                         [--first-sample K] [--plan FILE] [--no-figures] [--max-failure-rate R]
+//
+// Monte Carlo robustness: plans once, then flies N samples of the scenario's `batch` distributions
+// (gusts, turbulence, model error) under each controller, on all cores. Writes DIR/batch.csv,
+// DIR/summary.json (its `batch` object), DIR/plan.csv, DIR/comparison.md and DIR/figures/batch_*.png.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "app/batch_metrics.h"
+#include "app/batch_report.h"
+#include "app/batch_runner.h"
+#include "app/batch_stage.h"
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/interrupt_guard.h"
+#include "app/summary.h"
+#include "planner/atomic_file.h"
+#include "planner/plan_csv.h"
+#include "render/batch_figures.h"
+#include "render/gl_context.h"
+#include "render/progress_bar.h"
+#include "sim/aircraft_loader.h"
+
+namespace tiltwing {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// the key metrics' panels, with the threshold of a check on the same metric (if exactly one)
+std::vector<BatchPanel> panelsOf(const BatchReport& r) {
+  std::vector<BatchPanel> panels;
+  for (const BatchMetric& m : batchMetrics()) {
+    if (!m.key) continue;
+    BatchPanel p;
+    p.title = m.label;
+    p.name = m.name;
+    int found = 0;
+    for (const Check& c : r.criteria.checks) {
+      if (c.metric == std::string("tracking.") + m.name) {
+        p.threshold = c.threshold * m.display_scale;
+        p.threshold_both_signs = c.absolute;
+        ++found;
+      }
+    }
+    if (found != 1) p.threshold = NAN;
+    for (const ControllerOutcome& o : r.outcomes) {
+      BatchSeries s;
+      s.controller = o.controller;
+      for (const SampleRun& run : o.runs) {
+        if (run.status == SimStatus::Ok) s.values.push_back(m.value(run) * m.display_scale);
+      }
+      p.series.push_back(std::move(s));
+    }
+    panels.push_back(std::move(p));
+  }
+  return panels;
+}
+
+}  // namespace
+
+int runBatch(const std::vector<std::string>& args) {
+  const auto start = Clock::now();
+  CliArgs cli(args, {"--samples", "--seed", "--out", "--threads", "--controllers", "--first-sample", "--plan",
+                     "--max-failure-rate"},
+              {"--no-figures"}, 1, 1);
+  const Scenario sc = loadScenario(cli.positional()[0]);
+  if (!sc.batch.present) {
+    throw ScenarioError(sc.file + ": tiltwing batch needs a 'batch:' section with the distributions to sample "
+                        "(docs/evaluation.md)");
+  }
+  const long samples = cli.integer("--samples", sc.batch.samples, 1, 100000000);
+  const uint64_t seed = static_cast<uint64_t>(cli.integer("--seed", static_cast<long>(sc.batch.seed), 0,
+                                                          9007199254740991L));
+  const long first = cli.integer("--first-sample", 0, 0, 9007199254740991L - samples);
+  const int threads = static_cast<int>(cli.integer("--threads", 0, 0, 1024));
+  const double max_failure = cli.number("--max-failure-rate", 1, 0, 1);
+  const std::string out = cli.value("--out", sc.output.dir + "/batch");
+  if (out.empty()) throw UsageError("option --out needs a folder");
+  const std::vector<ControllerType> types =
+      batchControllers(sc, cli.has("--controllers") ? parseControllerList(cli.value("--controllers"), "--controllers")
+                                                    : std::vector<ControllerType>{});
+  const bool figures = !cli.has("--no-figures") && sc.render.figures;
+
+  // input first: nothing is written for bad input
+  const UniqueMjModel model = loadModel(sc.aircraft);
+  const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
+  ensureOutputDir(out);
+  const std::vector<std::string> names = {"batch.csv", "summary.json", "plan.csv", "comparison.md"};
+  std::vector<std::string> temporaries;
+  for (const std::string& n : names) temporaries.push_back(out + "/" + n + ".tmp." + std::to_string(::getpid()));
+  for (const char* f : {"batch_histograms", "batch_altitude_overlay", "batch_comparison"}) {
+    temporaries.push_back(out + "/figures/" + f + ".png.tmp." + std::to_string(::getpid()));
+  }
+  // before any worker thread exists (they inherit its signal mask); outputs are atomic, so an
+  // interrupted batch leaves the previous complete files or none
+  InterruptGuard interrupt(temporaries);
+
+  std::cerr << "[batch] " << sc.name << ": samples " << first << ".." << first + samples - 1 << ", seed " << seed
+            << ", " << workerCount(threads, static_cast<size_t>(samples)) << " threads, controllers";
+  for (ControllerType t : types) std::cerr << " " << toString(t);
+  std::cerr << " -> " << out << std::endl;
+
+  const std::optional<NominalPlan> plan = nominalPlan(sc, params, cli.value("--plan"));
+  if (!plan) return kExitPlanFailed;
+
+  BatchReport report;
+  report.scenario = &sc;
+  report.seed = seed;
+  report.first_sample = first;
+  report.threads = workerCount(threads, static_cast<size_t>(samples));
+  report.plan_source = plan->source;
+  report.criteria = failureCriteria(sc);
+
+  // the controllers are designed once, on the nominal model: the samples test that design
+  const auto design_start = Clock::now();
+  std::vector<std::unique_ptr<TrackingDesign>> designs;
+  FlightJob job;
+  for (ControllerType t : types) {
+    ControllerSettings c = sc.controller;
+    c.type = t;
+    designs.push_back(designController(model.get(), params, plan->plan, sc, c));
+    if (designs.back()->status() != SimStatus::Ok) {
+      std::cerr << "error: " << sc.file << ": the " << toString(t) << " design failed ("
+                << toString(designs.back()->status()) << "): " << designs.back()->message() << "\n";
+      return kExitSimFailed;
+    }
+    job.designs.push_back(designs.back().get());
+  }
+  report.design_wall_s = since(design_start);
+
+  report.samples = drawSamples(sc, seed, first, samples);
+  job.nominal = model.get();
+  job.params = params;
+  job.sim = sc.sim;
+  job.samples = &report.samples;
+  job.threads = threads;
+  job.trace_hz = sc.batch.trace_hz;
+  job.tube_min_speed_mps = sc.batch.tube_min_speed_mps;
+  const auto fly_start = Clock::now();
+  std::vector<std::vector<SampleRun>> runs;
+  {
+    ProgressBar bar("[batch] flying", samples);
+    runs = flySamples(job, [&](long done, long) { bar.update(done); });
+  }
+  report.flight_wall_s = since(fly_start);
+  for (size_t c = 0; c < types.size(); ++c) {
+    ControllerOutcome o;
+    o.controller = toString(types[c]);
+    o.runs = std::move(runs[c]);
+    judgeOutcome(report.criteria, sc, &o);
+    report.outcomes.push_back(std::move(o));
+  }
+  if (!report.criteria.plan_checks.empty()) {
+    if (plan->planner.is_null()) {
+      report.plan_checks_note = "the plan file has no summary.json with a planner object beside it";
+    } else {
+      const nlohmann::json s = {{"planner", plan->planner}};
+      for (const Check& c : report.criteria.plan_checks) report.plan_check_results.push_back(evaluateCheck(c, s));
+    }
+  }
+
+  // ---- outputs: each file atomic; summary.json last, listing the others ----
+  nlohmann::json artifacts = nlohmann::json::object();
+  if (plan->source == "planned") {
+    writePlanCsv(plan->plan, out + "/plan.csv");
+    artifacts["plan_csv"] = out + "/plan.csv";
+  }
+  writeBatchCsv(out + "/batch.csv", report);
+  artifacts["batch_csv"] = out + "/batch.csv";
+  const std::string table = comparisonTable(report);
+  writeFileAtomic(out + "/comparison.md", "# " + sc.name + ": " + std::to_string(samples) + " samples (seed " +
+                                              std::to_string(seed) + ", first " + std::to_string(first) + ")\n\n" +
+                                              table);
+  artifacts["comparison"] = out + "/comparison.md";
+  if (figures) {
+    BatchFigureData fd;
+    fd.title = sc.name + ", " + std::to_string(samples) + " samples";
+    fd.plan = &plan->plan;
+    fd.panels = panelsOf(report);
+    for (const ControllerOutcome& o : report.outcomes) {
+      fd.controllers.push_back(o.controller);
+      std::vector<AltitudeTrace> traces;
+      for (const SampleRun& r : o.runs) traces.push_back({r.trace_t, r.trace_alt});
+      fd.traces.push_back(std::move(traces));
+    }
+    try {
+      nlohmann::json figs = nlohmann::json::object();
+      for (const std::string& p : writeBatchFigures(fd, out + "/figures", sc.render.figure_settings)) {
+        figs[fs::path(p).stem().string()] = p;
+      }
+      artifacts["figures"] = figs;
+    } catch (const GlError& e) {
+      throw OutputError(std::string(e.what()) + " (the figures need Mesa's off-screen renderer, libosmesa6; "
+                                                "--no-figures skips them)");
+    }
+  }
+  nlohmann::json summary = nlohmann::json::object();
+  summary["scenario"] = sc.name;
+  summary["scenario_file"] = sc.file;
+  if (!plan->planner.is_null()) summary["planner"] = plan->planner;
+  nlohmann::json b = batchSummary(report);
+  b["wall_s"] = jsonNumber(since(start));
+  summary["batch"] = b;
+  artifacts["summary"] = out + "/summary.json";
+  summary["artifacts"] = artifacts;
+  writeSummary(out, summary);
+
+  std::cerr << "\n" << table << "\n";
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "[batch] %ld samples x %zu controllers in %.1f s: %.2f samples/s (%.2f simulations/s) on %d threads; "
+                "designs %.2f s",
+                samples, types.size(), report.flight_wall_s, samples / report.flight_wall_s,
+                samples * static_cast<double>(types.size()) / report.flight_wall_s, report.threads, report.design_wall_s);
+  std::cerr << line << "\n[batch] wrote " << out << "/batch.csv, summary.json, comparison.md"
+            << (figures ? ", figures/" : "") << "\n";
+  int code = kExitOk;
+  for (const ControllerOutcome& o : report.outcomes) {
+    long f = 0;
+    for (bool x : o.failed) f += x;
+    if (static_cast<double>(f) > max_failure * static_cast<double>(o.failed.size())) {
+      std::cerr << "[batch] " << o.controller << ": failure rate " << static_cast<double>(f) / o.failed.size()
+                << " exceeds --max-failure-rate " << max_failure << "\n";
+      code = kExitChecksFailed;
+    }
+  }
+  return code;
+}
+
+}  // namespace tiltwing

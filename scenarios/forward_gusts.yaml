@@ -1,0 +1,121 @@
+# scenarios/forward.yaml (the practical forward transition) as a Monte Carlo robustness study
+# (tiltwing batch, docs/evaluation.md): each sample flies the same nominal plan, through its own
+# vertical 1 - cosine gust and light-to-moderate Dryden turbulence, on an aircraft whose mass, wing
+# inertia, lift and drag coefficients and thrust limit are off by up to 10%. The plan and the
+# controller's design stay nominal: that is what a robustness test asks. The planning sections are
+# forward.yaml's, copied: keep them in step with forward.yaml.
+#
+#   tiltwing batch scenarios/forward_gusts.yaml --samples 200 --out out/forward_gusts
+#   tiltwing tune scenarios/forward_gusts.yaml --out out/forward_gusts/tuned.yaml
+name: forward_gusts
+description: >
+  forward.yaml's transition (0.5 -> 40 m/s, level 500 m path) through random vertical gusts and
+  turbulence, with +-10% model error, under open_loop and tvlqr.
+
+aircraft: ../models/vahana.xml
+
+path:
+  type: level
+  length_m: 500            # Table I's "time step" 0.5 read as a path step: N = 1000 steps of 0.5 m
+
+mesh:
+  steps: 1000              # N of the uniform mesh
+  graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
+
+boundary:                  # Table II, forward
+  V0_mps: 0.5
+  Vf_mps: 40
+  iw0_deg: 75
+  omega0_dps: 0
+  gamma0_deg: 0
+
+p1:
+  V_min_mps: 0.5           # E_k >= V_min^2; without it the LP optimum stops the aircraft (NOTES.md)
+  time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
+  drag_device: 0           # d: no high-drag device in the forward transition
+  fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
+  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
+
+dc:
+  degree: 12               # 2n (the paper's 26 inflates curvature; NOTES.md)
+  alpha_fit_deg: [-30, 80] # inside the poles of T(tau, alpha) at -87.7 and 91.9 deg
+  grid: [32, 32]           # lookup table nodes in V and tau
+  weights: speed           # bilinear weights linear in V = sqrt(E) (NOTES.md)
+  mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
+
+tube:
+  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
+  refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
+
+planner:
+  outer_max_iter: 1        # the paper's runs: 1 outer iteration (P1 once)
+  inner_max_iter: 3        # and at most 3 P2 iterations
+  eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
+  tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+# ---- simulation: the nominal controller (designed once, on the nominal model, in still air) ----
+controller:
+  type: tvlqr
+
+# the scenario's own wind (tiltwing run / sim): one sample's worth, a 5 m/s downdraft at mid rotation;
+# the batch replaces its gust and turbulence with each sample's draws
+wind:
+  - model: one_minus_cosine
+    amplitude_mps: 5
+    gradient_length_m: 30
+    start_m: 40
+    direction_deg: -90
+  - model: dryden
+    intensity: light
+    seed: 1
+    height_agl_m: 30       # altitude 0 is 30 m above the ground
+
+# ---- Monte Carlo (tiltwing batch) ----
+batch:
+  samples: 200             # default of --samples
+  seed: 1                  # default of --seed; sample i's seed is splitmix64-derived from (seed, i)
+  controllers: [open_loop, tvlqr]
+  tube_band_deg: 5         # containment: gamma within the planned tube +- 5 deg (the tube itself is ~1e-5 deg wide)
+  tube_min_speed_mps: 5    # ... judged where the plan flies at 5 m/s or more (near hover gamma is not defined)
+  trace_hz: 10             # altitude traces kept for the overlay figure
+  gust:                    # a vertical 1 - cosine gust in every sample
+    amplitude_mps: {uniform: [1, 5]}
+    gradient_length_m: {uniform: [15, 60]}
+    start_m: {uniform: [0, 150]}           # the edge anywhere from the start to past the rotation (V 13-27 m/s)
+    direction_deg: {choice: [-90, 90]}     # downdraft or updraft
+  turbulence:
+    w20_mps: {uniform: [0, 7.7]}           # calm to light (W20 = 15 kt)
+    seed: per_sample
+  perturb:                 # factors on the nominal aircraft (models/vahana.xml)
+    mass: {uniform_pct: 10}
+    wing_inertia: {uniform_pct: 10}
+    lift: {uniform_pct: 10}                # C_L: b0 and b1
+    drag: {uniform_pct: 10}                # C_D: a0, a1, a2
+    thrust_limit: {uniform_pct: 10}        # T_bar, the thrust actuator's ctrlrange
+
+# ---- tuning the tvlqr weights (tiltwing tune) ----
+tune:
+  samples: 8               # the objective's samples: batch samples 0..7 (common random numbers)
+  seed: 1
+  validation_samples: 16   # batch samples 8..23, to check the tuned weights beyond the tuning set
+  algorithm: bobyqa
+  max_evaluations: 60
+  range_factor: 10         # each weight within [w/10, 10 w], searched in log space
+  cost:                    # mean over samples of sum (metric / scale)^2
+    max_alt_dev_m: 2
+    rms_path_dev_m: 1
+    max_speed_err_mps: 1
+    final_speed_err_mps: 0.5
+  failure_cost: 100        # a flight that does not finish
+
+# ---- failure criteria: each sample is judged by these (and must finish) ----
+checks:
+  - max_alt_dev_m <= 5                # flown altitude within 5 m of the plan at the same time
+  - max_speed_err_mps <= 3
+  - max_alpha_e_deg <= 18             # the plan's bound is 17 deg (tube.alpha_e_max_deg); 1 deg of margin
+  - abs(final_speed_err_mps) <= 1     # arrives within 1 m/s of 40 m/s
