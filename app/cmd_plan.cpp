@@ -20,8 +20,12 @@ constexpr double kDeg = 180.0 / M_PI;
 
 PlanResult runPlanStage(const Scenario& sc, const AircraftParams& params) {
   const Path path(sc.path);
-  return planTransition(params, path, sc.boundary, sc.planner,
-                        [](const std::string& line) { std::cerr << "[plan] " << line << std::endl; });
+  try {
+    return planTransition(params, path, sc.boundary, sc.planner,
+                          [](const std::string& line) { std::cerr << "[plan] " << line << std::endl; });
+  } catch (const PlannerInputError& e) {
+    throw PlannerInputError(sc.file + ": " + e.what());  // the checks against the aircraft name no file
+  }
 }
 
 nlohmann::json plannerSummary(const PlanResult& r, const Scenario& sc) {

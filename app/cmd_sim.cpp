@@ -34,6 +34,19 @@ void requireClose(double plan_value, double scenario_value, double tol, const st
   }
 }
 
+// a column of the plan within [lo, hi]; the row is named as plan.csv's line (header = line 1)
+void requireWithin(const std::vector<double>& col, double scale, double lo, double hi, const char* column,
+                   const char* limit, const std::string& plan_name) {
+  for (size_t k = 0; k < col.size(); ++k) {
+    const double v = col[k] * scale;
+    if (!(v >= lo && v <= hi)) {
+      throw PlanFileError(plan_name + ":" + std::to_string(k + 2) + ": column '" + column + "' = " + num(v) +
+                          " is far outside the aircraft's " + limit + " [" + num(lo) + ", " + num(hi) +
+                          "]: this plan is not for this aircraft");
+    }
+  }
+}
+
 }  // namespace
 
 void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::string& plan_name) {
@@ -44,9 +57,28 @@ void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::s
   requireClose(plan.iw[0] * kDeg, b.iw0 * kDeg, 0.1, "first tiltwing angle [deg]", "boundary.iw0_deg", sc, plan_name);
   const double length = Path(sc.path).length();
   requireClose(plan.s[n - 1] - plan.s[0], length, 0.5 + 1e-3 * length, "path length [m]", "path", sc, plan_name);
+  // inputs and states far beyond the model's limits (here 1.5x) make no simulation worth running: MuJoCo
+  // clamps the inputs, and values like T = 1e300 overflow the plan's consistency residuals
+  const AircraftParams p = loadAircraftParams(sc.aircraft);
+  constexpr double kSlack = 1.5;
+  requireWithin(plan.v, 1, 0, kSlack * p.speed_max, "V_mps", "speed range (limit_speed_max)", plan_name);
+  requireWithin(plan.thrust, 1, 0, kSlack * p.thrust_max, "T_N", "thrust range (limit_thrust_max)", plan_name);
+  requireWithin(plan.torque, 1, kSlack * p.torque_min, kSlack * p.torque_max, "M_Nm", "torque range (limit_torque)",
+                plan_name);
+  requireWithin(plan.iw, kDeg, -180, 180, "iw_deg", "angle range", plan_name);
+  requireWithin(plan.gamma, kDeg, -180, 180, "gamma_deg", "angle range", plan_name);
 }
 
 SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller) {
+  // the log and the controller's gains are held in memory: bound the flight (a plan's t_s of 1e12
+  // once ended in std::bad_alloc)
+  constexpr double kMaxFlight_s = 3600;
+  const double flight = plan.t.back() - plan.t.front() + sc.sim.extra_time_s;
+  if (!(flight <= kMaxFlight_s)) {
+    throw ScenarioError(sc.file + ": the plan lasts " + num(plan.t.back() - plan.t.front()) + " s (plus " +
+                        num(sc.sim.extra_time_s) + " s of sim.extra_time_s): more than the simulator's limit of " +
+                        num(kMaxFlight_s) + " s of flight");
+  }
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   SimResult r;

@@ -1,13 +1,39 @@
 // tiltwing: plan, simulate and show tiltwing VTOL transitions.
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "planner/cancellation.h"
 
 namespace {
+
+// SIGINT / SIGTERM: the first asks the long loops to stop (they unwind, removing temporaries, and the
+// command exits 130); a second one, for a loop that does not poll, ends the process at once
+extern "C" void onSignal(int sig) {
+  if (!tiltwing::cancelRequested()) {
+    tiltwing::requestCancel(sig);
+    return;
+  }
+  static const char kMsg[] = "\ntiltwing: second signal: stopping now (temporary files may remain)\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, kMsg, sizeof(kMsg) - 1);
+  (void)ignored;
+  ::_exit(tiltwing::kExitInterrupted);
+}
+
+void installSignalHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // a stop is polled for, so interrupted system calls just resume
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 void usage(std::ostream& o) {
   o << "usage: tiltwing COMMAND [ARGS]\n\ncommands:\n";
@@ -19,6 +45,7 @@ void usage(std::ostream& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  installSignalHandlers();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     usage(std::cerr);

@@ -12,11 +12,13 @@
 namespace tiltwing {
 
 /// Throws PlanFileError (exit code 2) if `plan` does not belong to `sc`: its first or last speed
-/// differs from V0/Vf, its first tiltwing angle from iw0, or its path length from the scenario's.
+/// differs from V0/Vf, its first tiltwing angle from iw0, its path length from the scenario's, or its
+/// speed, thrust or torque lies far (1.5x) outside the limits of the scenario's aircraft.
 void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::string& plan_name);
 
 /// Simulates `plan` for scenario `sc` with `controller` (the scenario's, possibly overridden),
-/// printing a progress line to stderr. Bad settings throw ScenarioError; sim outcomes are in status.
+/// printing a progress line to stderr. Bad settings, and flights longer than an hour, throw
+/// ScenarioError; sim outcomes are in status.
 SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller);
 
 /// The `tracking` object of summary.json.

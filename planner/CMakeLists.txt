@@ -2,6 +2,7 @@
 add_library(tiltwing_planner
   aerodynamics.cpp
   atomic_file.cpp
+  cancellation.cpp
   dc_decomposition.cpp
   initial_guess.cpp
   ipopt_status.cpp

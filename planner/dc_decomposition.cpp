@@ -6,6 +6,7 @@
 #include <string>
 
 #include "planner/aerodynamics.h"
+#include "planner/cancellation.h"
 #include "planner/polynomial.h"
 
 namespace tiltwing {
@@ -150,6 +151,7 @@ void DcDecomposition::buildTable(double v_lo, double v_hi, double tau_hi) {
   report_.nodes = nv * nt;
   report_.min_g2 = report_.min_h2 = 1e300;
   for (int i = 0; i < nv; ++i) {
+    throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
     const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
     for (int j = 0; j < nt; ++j) {
       DcSplitResult r = split(e, grid_tau_[j]);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planner/aerodynamics.h"
+#include "planner/cancellation.h"
 #include "planner/initial_guess.h"
 #include "planner/path_mesh.h"
 #include "planner/polynomial.h"
@@ -107,7 +108,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
   for (double v : {bc.v0, bc.vf, bc.iw0, bc.omega0, bc.gamma0}) {
     if (!std::isfinite(v)) throw PlannerInputError("boundary: every value must be finite");
   }
-  if (!(bc.v0 > 0) || !(bc.vf > 0)) throw PlannerInputError("boundary: V0_mps and Vf_mps must be positive");
+  if (!(bc.v0 > 0)) throw PlannerInputError(fmt("boundary: V0_mps = %g must be positive", bc.v0));
+  if (!(bc.vf > 0)) throw PlannerInputError(fmt("boundary: Vf_mps = %g must be positive", bc.vf));
   if (bc.v0 > p.speed_max || bc.vf > p.speed_max) {
     throw PlannerInputError(fmt("boundary: V0_mps = %g and Vf_mps = %g must not exceed the aircraft's V_bar = %g m/s",
                                 bc.v0, bc.vf, p.speed_max));
@@ -223,11 +225,14 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     }
     // physically impossible data (e.g. a path too short for the acceleration limit) comes back as an
     // infeasible status with its diagnosis; malformed data is an input error
+    SpeedProfileResult r;
     try {
-      return solveSpeedProfile(p, prob, s.p1);
+      r = solveSpeedProfile(p, prob, s.p1);
     } catch (const std::invalid_argument& e) {
       throw PlannerInputError(e.what());
     }
+    throwIfCancelled("the P1 speed profile");  // CLP and GLPK cannot be stopped midway: right after them
+    return r;
   };
   auto solveP1Full = [&](const PathSamples& ps, const std::vector<double>& gam, const std::vector<double>& gam_rate) {
     return solveP1(ps, gam, gam_rate, s.p1.start_jerk > 0);
@@ -422,6 +427,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
       tp.zeta_guess = guess.zeta;
       tp.torque_guess = guess.torque;
       for (size_t k = 0; k < n; ++k) {
+        // per-step DC splits cost ~40 us each: poll for a stop on long meshes
+        if (k % 1024 == 0) throwIfCancelled("the P2 tube program's set-up");
         // the alpha interval where the guess flies (it may have left the trim's)
         const double a_guess = guess.iw[k] - guess.gamma[k];
         double lo = 0, hi = 0;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/cancellation.h"
 #include "planner/speed_profile_internal.h"
 
 namespace tiltwing {
@@ -95,6 +96,7 @@ void solveCuttingPlane(const Data& dt, const SpeedProfileSettings& s, SpeedProfi
   bool converged = false;
   model.crash(1000, 1);  // as in solveClp; later rounds warm-start from the previous basis
   while (rounds < std::min(kMaxRounds, s.max_iter)) {
+    throwIfCancelled("the P1 speed profile (cutting planes)");
     model.dual();
     ++rounds;
     simplex_iters += model.numberIterations();

@@ -1,6 +1,7 @@
 // P1-dagger with the time weight as a convex NLP, solved by IPOPT (MUMPS) with exact derivatives.
 #include "planner/speed_profile_nlp.h"
 
+#include "planner/cancellation.h"
 #include "planner/ipopt_status.h"
 
 #include <IpIpoptApplication.hpp>
@@ -141,9 +142,11 @@ void SpeedProfileNlp::finalize_solution(Ipopt::SolverReturn, Index n, const Numb
   if (x != nullptr && n == dt_.numVars()) x_.assign(x, x + n);
 }
 
-namespace {
-
-}  // namespace
+bool SpeedProfileNlp::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                                            Number, Number, Number, Index, const Ipopt::IpoptData*,
+                                            Ipopt::IpoptCalculatedQuantities*) {
+  return !cancelRequested();
+}
 
 void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResult* r) {
   r->solver = "ipopt";
@@ -178,6 +181,8 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
       return;
     }
     st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+    // a requested stop is not a solver outcome
+    if (st == Ipopt::User_Requested_Stop) throwIfCancelled("the P1 speed profile (IPOPT)");
     r->status = ipoptStatus(st, "p1", &r->message);
     Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
     if (Ipopt::IsValid(stats)) r->iterations = stats->IterationCount();
@@ -185,6 +190,8 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
   } catch (const std::exception& e) {
     r->status = SolveStatus::NumericalError;
     r->message = std::string("IPOPT: exception: ") + e.what();
+  } catch (const Cancelled&) {
+    throw;
   } catch (...) {
     r->status = SolveStatus::NumericalError;
     r->message = "IPOPT: unknown exception";

@@ -8,6 +8,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
+#include "planner/cancellation.h"
 #include "planner/ipopt_status.h"
 #include "planner/transition_dynamics.h"
 #include "planner/tube_nlp.h"
@@ -315,6 +316,12 @@ void TubeNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, cons
   g_.assign(g, g + m);
 }
 
+bool TubeNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                    Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                    Ipopt::Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+  return !cancelRequested();
+}
+
 const char* TubeNlp::rowName(int r, int* step) const {
   static const char* names[kRowsPerStep] = {
       "tilt dynamics (30)", "tilt-rate dynamics (31)", "upper tube bound (36) at the lower vertex",
@@ -386,6 +393,8 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
     return sol;
   }
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+  // a requested stop is not a solver outcome
+  if (st == Ipopt::User_Requested_Stop) throwIfCancelled("the P2 tube program (IPOPT)");
   std::string ipopt_msg;
   sol.status = ipoptStatus(st, "tube", &ipopt_msg);
   if (Ipopt::IsValid(app->Statistics())) sol.iterations = app->Statistics()->IterationCount();

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "planner/cancellation.h"
 #include "render/async_encoder.h"
 #include "render/frame_composer.h"
 #include "render/gl_context.h"
@@ -30,6 +31,7 @@ VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog&
   if (s.threaded_encode) {
     AsyncVideoEncoder enc(path, es);
     for (int k = 0; k < n; ++k) {
+      throwIfCancelled("the video");  // unwinding removes the encoder's temporary file
       frames.buildScene(k);
       frames.render();
       frames.readBottomUp(enc.acquire());
@@ -41,6 +43,7 @@ VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog&
     VideoEncoder enc(path, es);
     std::vector<std::uint8_t> rgb(static_cast<size_t>(s.width) * s.height * 3);
     for (int k = 0; k < n; ++k) {
+      throwIfCancelled("the video");  // unwinding removes the encoder's temporary file
       frames.buildScene(k);
       frames.render();
       frames.readBottomUp(rgb.data());

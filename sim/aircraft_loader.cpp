@@ -3,6 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/model_check.h"
+#include "sim/mujoco_messages.h"
+
 namespace tiltwing {
 
 namespace {
@@ -50,12 +53,29 @@ int requireId(const mjModel* m, mjtObj type, const char* name, const std::string
 
 UniqueMjModel loadModel(const std::string& path) {
   char err[1024] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  UniqueMjModel m;
+  std::string warning;
+  {
+    // the parser's warnings (e.g. "XML contains a 'NaN'") are kept for the message, not printed
+    MujocoMessageGuard messages;
+    try {
+      m.reset(mj_loadXML(path.c_str(), nullptr, err, sizeof(err)));
+    } catch (const MujocoError& e) {
+      throw ModelError(path + ": cannot load MJCF model: " + e.what());
+    }
+    if (messages.warningCount() > 0) warning = messages.firstWarning();
+  }
   if (!m) throw ModelError(path + ": cannot load MJCF model: " + (err[0] ? err : "unknown error"));
-  return UniqueMjModel(m);
+  try {
+    requireFiniteModel(m.get(), path);
+  } catch (const ModelError& e) {
+    throw ModelError(std::string(e.what()) + (warning.empty() ? "" : " (MuJoCo: " + warning + ")"));
+  }
+  return m;
 }
 
 AircraftParams readAircraftParams(const mjModel* m, const std::string& src) {
+  requireFiniteModel(m, src);  // also models built or perturbed in memory
   AircraftParams p;
   p.rho = positive(m, "aero_rho", src);
   p.wing_area = positive(m, "aero_wing_area", src);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "planner/cancellation.h"
 #include "sim/aero_callback.h"
 #include "sim/aircraft_indices.h"
 #include "sim/aircraft_loader.h"
@@ -242,6 +243,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
       }
       // the divergence guards, at the log rate
       if ((i + 1) % steps_per_log == 0) {
+        throwIfCancelled("the simulation");
         const ReferenceSample r = ref.at(t + dt);
         const double dev = std::hypot(d->qpos[ix.qpos_x] - r.x, d->qpos[ix.qpos_z] - r.alt);
         const double speed = std::hypot(d->qvel[ix.dof_x], d->qvel[ix.dof_z]);

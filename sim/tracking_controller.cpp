@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "planner/cancellation.h"
 #include "sim/aircraft_loader.h"
 
 namespace tiltwing {
@@ -105,6 +106,7 @@ bool TrackingController::design(const mjModel* m, double t_end, std::string* mes
   if (!linearise(0)) return false;
   for (size_t k = every; prev + 1 < ticks_; k += every) {
     const size_t knot = std::min(k, ticks_ - 1);
+    throwIfCancelled("the TVLQR design");  // an hour of extra_time_s is 360000 linearisations
     if (!linearise(knot)) return false;
     for (size_t j = prev + 1; j < knot; ++j) {
       const double f = double(j - prev) / double(knot - prev);
