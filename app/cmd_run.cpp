@@ -5,11 +5,9 @@
 // it, writes summary.json naming the failed stage, and exits with that stage's code (docs/run.md).
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <unistd.h>
 
 #include "app/checks.h"
@@ -81,7 +79,8 @@ void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
   } catch (const RenderSettingsError& e) {
     const std::string msg = e.what();
     const size_t colon = msg.find(": ");
-    const std::string field = colon == std::string::npos ? "" : msg.substr(7, colon - 7);
+    const bool named = msg.compare(0, 7, "render.") == 0 && colon != std::string::npos;
+    const std::string field = named ? msg.substr(7, colon - 7) : "";
     const char* opt = optionFor(field);
     if (opt && cli.has(opt)) throw UsageError("option " + std::string(opt) + ": " + msg);
     throw;  // the scenario's own values were validated when it was read

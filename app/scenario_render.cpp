@@ -98,16 +98,16 @@ void readRender(YamlMap& m, RenderSettings* r) {
   }
 }
 
-}  // namespace
-
-/// A summary.json with every metric present: the same functions that write summary.json, fed
-/// empty results, so the checks' metric names have one source.
+// a summary.json with every metric present: the same functions that write summary.json, fed
+// empty results, so the checks' metric names have one source
 nlohmann::json metricSchema(const Scenario& sc) {
   PlanResult plan;
   plan.plan.resize(1);  // the `final` object exists only for a non-empty plan
   const SimResult sim;
   return {{"planner", plannerSummary(plan, sc)}, {"tracking", trackingSummary(sim, sc, "plan.csv")}};
 }
+
+}  // namespace
 
 void parseRunSections(YamlMap& root, Scenario* sc) {
   sc->render.video_settings.title = "tiltwing: " + sc->name;
