@@ -16,3 +16,10 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 
 # an OSMesa that cannot create a context, preloaded by cli_run_test.cpp to reach the GL failure path
 add_library(fake_osmesa_fail SHARED fake_osmesa_fail.cpp)
+
+# tiltwing batch and tune: sections, include, sampler, determinism, minimiser, tuning
+add_executable(batch_tests batch_test.cpp)
+target_link_libraries(batch_tests PRIVATE tiltwing_app GTest::gtest_main)
+target_compile_definitions(batch_tests PRIVATE ${TILTWING_TEST_DEFS})
+add_dependencies(batch_tests tiltwing)
+gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)

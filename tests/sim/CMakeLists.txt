@@ -2,6 +2,7 @@ add_executable(sim_tests
   aero_callback_test.cpp
   aerodynamics_test.cpp
   aircraft_loader_test.cpp
+  model_perturbation_test.cpp
   mujoco_test_env.cpp
   paper_reference.cpp
   physics_check_test.cpp
