@@ -5,21 +5,21 @@
 // it, writes summary.json naming the failed stage, and exits with that stage's code (docs/run.md).
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "app/checks.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/interrupt_guard.h"
 #include "app/junit_report.h"
 #include "app/plan_stage.h"
 #include "app/sim_stage.h"
 #include "app/summary.h"
 #include "planner/atomic_file.h"
+#include "planner/cancellation.h"
 #include "planner/plan_csv.h"
 #include "render/figures.h"
 #include "render/gl_context.h"
@@ -131,7 +131,6 @@ class Run {
   /// Runs a stage's body; a failure is recorded (fail()) and its exit code returned, else -1.
   template <class Body>
   int guarded(Body&& body);
-  void armLastWords();
   int fail(int code, const std::string& message);
   void writeJunitIfAsked();
   void renderVideoStage(const mjModel* model, const Plan& plan, const FlightLog& log);
@@ -141,13 +140,11 @@ class Run {
   std::string out_, junit_;
   ControllerSettings controller_;
   RenderSettings render_;
-  std::unique_ptr<InterruptGuard> guard_;
   Clock::time_point start_ = Clock::now(), stage_start_;
   std::string stage_;
   nlohmann::json summary_, artifacts_, stages_;
   std::vector<CheckResult> results_;
   bool evaluated_ = false;
-  bool touched_ = false;  // the previous run's files are gone: this run owns the folder
 };
 
 std::vector<std::string> Run::allOutputs() const {
@@ -160,7 +157,6 @@ std::vector<std::string> Run::allOutputs() const {
 // the folder must never mix two runs: a previous run's files go before this one writes any, and so
 // do the temporaries of one that was killed outright (SIGKILL, power loss)
 void Run::removeStale() {
-  touched_ = true;
   std::vector<std::string> stale;
   for (const std::string& f : allOutputs()) {
     if (f != junit_) stale.push_back(f);  // the JUnit file is replaced at the end of every run that gets that far
@@ -188,7 +184,8 @@ void Run::removeStale() {
 void Run::beginStage(const char* name, bool persist) {
   stage_ = name;
   stage_start_ = Clock::now();
-  armLastWords();
+  // a stop requested during a stage that does not poll (the figures) is honoured here
+  throwIfCancelled(name);
   if (!persist) return;
   // on disk between stages, so that even a crash (or kill -9) leaves a summary saying how far it got
   nlohmann::json s = summary_;
@@ -198,7 +195,7 @@ void Run::beginStage(const char* name, bool persist) {
   nlohmann::json a = artifacts_;
   a["summary"] = file("summary.json");
   s["artifacts"] = a;
-  guard_->deferred([&] { writeSummary(out_, s); });
+  writeSummary(out_, s);
 }
 
 void Run::endStage(const std::string& detail) {
@@ -221,26 +218,8 @@ nlohmann::json Run::runObject(const std::string& status, int code, const std::st
   r["controller"] = toString(controller_.type);
   r["stages"] = stages_;
   if (!extra_stage.is_null()) r["stages"].push_back(extra_stage);
-  // a summary prepared in advance cannot know when the run will stop
-  if (status != "interrupted" && status != "incomplete") r["wall_s"] = jsonNumber(seconds(start_));
+  if (status != "incomplete") r["wall_s"] = jsonNumber(seconds(start_));
   return r;
-}
-
-// what summary.json says if a signal stops the run during the current stage; nothing before the
-// run has touched the folder (an interrupted plan leaves the previous run's files as they were)
-void Run::armLastWords() {
-  if (!guard_) return;
-  if (!touched_) {
-    guard_->setLastWords("", "");
-    return;
-  }
-  nlohmann::json s = summary_;
-  s["run"] = runObject("interrupted", kExitInterrupted, "interrupted during the " + stage_ + " stage");
-  s["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "interrupted before the checks");
-  nlohmann::json a = artifacts_;
-  a["summary"] = file("summary.json");
-  s["artifacts"] = a;
-  guard_->setLastWords(file("summary.json"), s.dump(2) + "\n");
 }
 
 void Run::writeJunitIfAsked() {
@@ -257,32 +236,28 @@ void Run::writeJunitIfAsked() {
 
 // records the failure of the current stage in summary.json (best effort) and returns `code`
 int Run::fail(int code, const std::string& message) {
-  stages_.push_back({{"stage", stage_}, {"status", "failed"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
-  std::cerr << "error: " << message << "\n";
+  const char* outcome = code == kExitInterrupted ? "interrupted" : "failed";
+  stages_.push_back({{"stage", stage_}, {"status", outcome}, {"wall_s", jsonNumber(seconds(stage_start_))}});
+  std::cerr << (code == kExitInterrupted ? "tiltwing run: " : "error: ") << message << "\n";
   if (evaluated_) printCheckTable(results_, std::cerr);
   try {
     writeJunitIfAsked();
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
   }
-  summary_["run"] = runObject("failed", code, message);
-  summary_["checks"] = checksSummary(sc_.checks, results_, evaluated_ ? "" : "the " + stage_ + " stage failed");
+  const bool stopped = code == kExitInterrupted;
+  summary_["run"] = runObject(stopped ? "interrupted" : "failed", code, message);
+  summary_["checks"] = checksSummary(sc_.checks, results_,
+                                     evaluated_ ? "" : "the run " + std::string(stopped ? "was interrupted in" : "failed in") +
+                                                           " its " + stage_ + " stage");
   artifacts_["summary"] = file("summary.json");
   summary_["artifacts"] = artifacts_;
-  auto write = [&] {
-    try {
-      writeSummary(out_, summary_);
-      std::cerr << "[run] " << stage_ << " failed (exit " << code << "); kept the complete files of earlier stages; "
-                << file("summary.json") << " records the failure\n";
-    } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << " (no summary.json)\n";
-    }
-    if (guard_) guard_->setLastWords("", "");  // the summary on disk is final
-  };
-  if (guard_) {
-    guard_->deferred(write);
-  } else {
-    write();
+  try {
+    writeSummary(out_, summary_);
+    std::cerr << "[run] " << stage_ << (stopped ? " interrupted" : " failed") << " (exit " << code
+              << "); kept the complete files of earlier stages; " << file("summary.json") << " records it\n";
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << " (no summary.json)\n";
   }
   return code;
 }
@@ -350,6 +325,11 @@ int Run::guarded(Body&& body) {
     return fail(kExitOutputFailed, e.what());
   } catch (const std::exception& e) {
     return fail(kExitInternal, std::string("internal error: ") + e.what());
+  } catch (const Cancelled& c) {  // not a std::exception (planner/cancellation.h)
+    const int sig = cancelSignal();
+    return fail(kExitInterrupted, std::string("interrupted") +
+                                      (sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : "") +
+                                      " during " + c.where() + "; complete files kept, no partial file left");
   }
 }
 
@@ -362,9 +342,6 @@ int Run::execute() {
     const fs::path parent = fs::path(junit_).parent_path();
     ensureOutputDir(parent.empty() ? "." : parent.string());
   }
-  std::vector<std::string> temporaries;
-  for (const std::string& f : allOutputs()) temporaries.push_back(f + ".tmp." + std::to_string(::getpid()));
-  guard_ = std::make_unique<InterruptGuard>(temporaries);
 
   const VideoSettings& vs = render_.video_settings;
   std::cerr << "[run] " << sc_.name << " (" << sc_.file << ") -> " << out_ << ": plan, sim ("
@@ -374,13 +351,12 @@ int Run::execute() {
                               : std::string("no video, "))
             << (render_.figures ? "figures, " : "no figures, ") << sc_.checks.size() << " checks" << std::endl;
 
-  // ---- plan: bad input (PlannerInputError) leaves the folder untouched ----
+  // ---- plan: bad input (PlannerInputError) or a stop (Cancelled) leaves the folder untouched ----
   beginStage("plan", false);
   const PlanResult plan = runPlanStage(sc_, params);
   summary_["planner"] = plannerSummary(plan, sc_);
   int code = guarded([&] {
     removeStale();
-    armLastWords();
     if (!usable(plan.status)) throw StageFailure(kExitPlanFailed, planFailureMessage(plan, sc_));
     writePlanCsv(plan.plan, file("plan.csv"));
     artifacts_["plan_csv"] = file("plan.csv");
@@ -427,15 +403,12 @@ int Run::execute() {
   code = failed_check ? kExitChecksFailed : kExitOk;
   const int failure = guarded([&] {
     beginStage("summary", false);
-    guard_->deferred([&] {
-      writeJunitIfAsked();
-      artifacts_["summary"] = file("summary.json");
-      summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
-                                  {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
-      summary_["artifacts"] = artifacts_;
-      writeSummary(out_, summary_);
-      guard_->setLastWords("", "");  // the summary on disk is final
-    });
+    writeJunitIfAsked();
+    artifacts_["summary"] = file("summary.json");
+    summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
+                                {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
+    summary_["artifacts"] = artifacts_;
+    writeSummary(out_, summary_);
   });
   if (failure >= 0) return failure;
   stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});

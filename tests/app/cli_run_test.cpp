@@ -460,7 +460,7 @@ TEST_F(CliRun, InterruptDuringTheVideoExits130WithoutPartialFiles) {
   const std::string err = slurp(log);
   ASSERT_TRUE(WIFEXITED(status)) << err;
   EXPECT_EQ(WEXITSTATUS(status), 130) << err;
-  EXPECT_NE(err.find("SIGINT received"), std::string::npos) << err;
+  EXPECT_NE(err.find("tiltwing run: interrupted by SIGINT during the video"), std::string::npos) << err;
   const std::set<std::string> files = filesUnder(out_);
   EXPECT_FALSE(anyTemporary(files));
   EXPECT_EQ(files, (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
