@@ -10,7 +10,7 @@
 name: forward_ci
 description: >
   forward.yaml's transition (0.5 -> 40 m/s, level 500 m path) under TVLQR tracking in calm air,
-  with pass/fail checks and a short 640x360 video at 4x playback.
+  with pass/fail checks and a short 960x540 video at 4x playback.
 
 aircraft: ../models/vahana.xml
 
@@ -64,8 +64,8 @@ controller:
 
 # ---- rendering: small and short, so a CI job spends seconds on it ----
 render:
-  width: 640
-  height: 360
+  width: 960              # the smallest size whose overlay and chart labels stay legible
+  height: 540
   fps: 15
   speed: 4                 # 21.3 s of flight in 5.3 s of video (shown on screen)
   figure_size: [1200, 750]

@@ -252,8 +252,8 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   // the video: H.264 at the scenario's size; frames = flight time / playback speed * fps, both ends
   const Probe p = probe(out_ + "/transition.mp4");
   EXPECT_EQ(p.codec, AV_CODEC_ID_H264);
-  EXPECT_EQ(p.width, 640);
-  EXPECT_EQ(p.height, 360);
+  EXPECT_EQ(p.width, 960);
+  EXPECT_EQ(p.height, 540);
   const auto& v = j.at("video");
   EXPECT_EQ(p.packets, v.at("frames").get<int>());
   EXPECT_DOUBLE_EQ(v.at("playback_speed").get<double>(), 4);
