@@ -71,7 +71,19 @@ void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
   v.crf = static_cast<int>(cli.integer("--crf", v.crf, -kAny, kAny));
   v.camera = cli.value("--camera", v.camera);
   if (cli.has("--speed")) {
-    v.speed = cli.value("--speed") == "auto" ? 0 : cli.number("--speed", 0, 1e-9, 1e12);
+    const std::string text = cli.value("--speed");
+    size_t used = 0;
+    double f = 0;
+    try {
+      f = text == "auto" ? 0 : std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (text != "auto" && (used == 0 || used != text.size() || !(f > 0))) {
+      throw UsageError("option --speed expects 'auto' or a positive playback factor (2 = twice real time), got '" +
+                       text + "'");
+    }
+    v.speed = f;  // 0: auto; the upper limit is validateVideoSettings()'s
   }
   v.max_duration_s = cli.number("--video-seconds", v.max_duration_s, -1e12, 1e12);
   try {

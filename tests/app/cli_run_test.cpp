@@ -326,6 +326,9 @@ TEST_F(CliRun, BadRenderSettingsAreExitTwoNamingTheKey) {
   r = run("run " + scenario() + " --out " + out_ + " --video-seconds -3");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("option --video-seconds: render.max_duration_s"), std::string::npos) << r.err;
+  r = run("run " + scenario() + " --out " + out_ + " --speed 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("option --speed expects 'auto' or a positive playback factor"), std::string::npos) << r.err;
   r = run("run " + scenario() + " --out " + out_ + " --camera top");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("option --camera: render.camera: unknown camera 'top'"), std::string::npos) << r.err;
