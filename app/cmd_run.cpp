@@ -430,9 +430,10 @@ int Run::execute() {
     times += (times.empty() ? "" : ", ") + st.at("stage").get<std::string>() + " " +
              fmt("%.2f", st.at("wall_s").get<double>()) + " s";
   }
+  size_t files = 0;
+  for (const auto& a : artifacts_) files += a.is_object() ? a.size() : 1;
   std::cerr << "[run] done in " << fmt("%.1f", seconds(start_)) << " s (" << times << "); " << file("summary.json")
-            << " lists " << artifacts_.size() << " artifacts" << (failed_check ? "; exit 1: a check failed" : "")
-            << "\n";
+            << " lists the " << files << " files written" << (failed_check ? "; exit 1: a check failed" : "") << "\n";
   return code;
 }
 
