@@ -18,9 +18,17 @@ option(TILTWING_BUILD_BENCH "Build the benchmarks" ON)
 option(TILTWING_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
-if(TILTWING_SANITIZE)
+if(TILTWING_SANITIZE OR TILTWING_BUILD_FUZZ)
+  # any undefined behaviour aborts (a test failure, a fuzzer crash); suppressions: tests/sanitizers/
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TILTWING_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TILTWING_BUILD_FUZZ needs clang++ for libFuzzer: cmake --preset fuzz")
+  endif()
+  # coverage feedback for the fuzzers from all of tiltwing's code; the fuzz targets link -fsanitize=fuzzer
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # ---- dependencies (all from Debian 12; see scripts/install-deps.sh) ----
@@ -68,6 +76,9 @@ if(TILTWING_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TILTWING_BUILD_TESTS OR TILTWING_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)  # the fuzzers' regression tests, and the fuzzers themselves
 endif()
 if(TILTWING_BUILD_BENCH)
   find_package(benchmark REQUIRED)

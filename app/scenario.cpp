@@ -161,7 +161,13 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   const fs::path base = fs::path(file).parent_path();
   const std::string aircraft = m.requireString("aircraft");
   sc.aircraft = (fs::path(aircraft).is_absolute() ? fs::path(aircraft) : base / aircraft).lexically_normal().string();
-  if (!fs::exists(sc.aircraft)) m.fail("aircraft", "model file '" + sc.aircraft + "' does not exist");
+  // error codes, not exceptions: a name too long for the OS is bad input, not an internal error;
+  // and only a regular file, so that /dev/zero or a FIFO cannot hang the loader
+  std::error_code ec;
+  if (!fs::is_regular_file(sc.aircraft, ec)) {
+    m.fail("aircraft", "model file '" + sc.aircraft + "' " +
+                           (fs::exists(sc.aircraft, ec) ? "is not a regular file" : "does not exist"));
+  }
   sc.path = readPath(m.requireMap("path"));
   if (auto s = m.map("mesh")) readMesh(*s, &sc.planner.mesh);
   readBoundary(m.requireMap("boundary"), &sc.boundary);

@@ -1,6 +1,7 @@
 #include "app/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace tiltwing {
@@ -80,6 +81,11 @@ std::vector<std::string> YamlMap::mergeIncludes(const char* key, const std::stri
   const std::string include_line = where(n);
   for (const std::string& name : files) {
     const std::string path = name.empty() || name[0] == '/' || base_dir.empty() ? name : base_dir + "/" + name;
+    // a regular file only: /dev/zero or a FIFO would hang the reader
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+      fail(key, "included file '" + path + "' is not a regular file");
+    }
     YAML::Node inc;
     try {
       inc = YAML::LoadFile(path);

@@ -1,6 +1,7 @@
 #include "sim/aircraft_loader.h"
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "sim/model_check.h"
@@ -52,6 +53,11 @@ int requireId(const mjModel* m, mjtObj type, const char* name, const std::string
 }
 
 UniqueMjModel loadModel(const std::string& path) {
+  // MuJoCo reads the whole file first: /dev/zero or a FIFO would never end
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ModelError(path + ": cannot load MJCF model: not a regular file");
+  }
   char err[1024] = "";
   UniqueMjModel m;
   std::string warning;

@@ -1,0 +1,14 @@
+// libFuzzer target: the plan.csv reader (parsePlanCsv).
+#include <cstdio>
+#include <cstdlib>
+
+#include "tests/fuzz/fuzz_inputs.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string problem = tiltwing::fuzzPlanCsv(data, size);
+  if (!problem.empty()) {
+    std::fprintf(stderr, "fuzz_plan_csv: %s\n", problem.c_str());
+    std::abort();  // libFuzzer saves the input as a crash
+  }
+  return 0;
+}

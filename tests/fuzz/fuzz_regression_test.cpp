@@ -1,0 +1,103 @@
+// Every input the fuzzers ever flagged (regressions/) and every seed (corpus/, scenarios/) replayed
+// through the same readers the fuzzers call: each must be accepted or refused as bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/scenario.h"
+#include "planner/plan_csv.h"
+#include "tests/fuzz/fuzz_inputs.h"
+
+namespace tiltwing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFuzzDir = TILTWING_FUZZ_DIR;
+const std::string kSource = TILTWING_SOURCE_DIR;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<fs::path> filesIn(const fs::path& dir, const std::string& ext = "") {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file() && (ext.empty() || e.path().extension() == ext) && e.path().filename() != "README.md") {
+      out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string replay(std::string (*reader)(const std::uint8_t*, std::size_t), const fs::path& p) {
+  const std::string data = slurp(p);
+  return reader(reinterpret_cast<const std::uint8_t*>(data.data()), data.size());
+}
+
+TEST(FuzzRegressions, ScenarioInputsAreAcceptedOrRefusedAsBadInput) {
+  const auto files = filesIn(kFuzzDir + "/regressions/scenario");
+  for (const fs::path& p : files) EXPECT_EQ(replay(fuzzScenario, p), "") << p;
+  RecordProperty("inputs", static_cast<int>(files.size()));
+}
+
+TEST(FuzzRegressions, PlanCsvInputsAreAcceptedOrRefusedAsBadInput) {
+  const auto files = filesIn(kFuzzDir + "/regressions/plan_csv");
+  for (const fs::path& p : files) EXPECT_EQ(replay(fuzzPlanCsv, p), "") << p;
+  RecordProperty("inputs", static_cast<int>(files.size()));
+}
+
+TEST(FuzzSeeds, EveryShippedScenarioParses) {
+  const auto files = filesIn(kSource + "/scenarios", ".yaml");
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& p : files) {
+    EXPECT_EQ(replay(fuzzScenario, p), "") << p;
+    // the seeds are valid scenarios: the fuzzer starts from inputs that reach every section
+    EXPECT_NO_THROW(loadScenario(p.string())) << p;
+  }
+}
+
+TEST(FuzzSeeds, ThePlanCsvSeedsParse) {
+  const auto files = filesIn(kFuzzDir + "/corpus/plan_csv");
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& p : files) {
+    EXPECT_EQ(replay(fuzzPlanCsv, p), "") << p;
+    EXPECT_NO_THROW(parsePlanCsv(slurp(p), p.string())) << p;
+  }
+}
+
+// the reader's refusals name the cause; a few hand-written cases of what the fuzzers explore
+TEST(FuzzInputs, MalformedPlanCsvIsRefusedWithTheLineAndColumn) {
+  const std::string header = std::string(kPlanCsvHeader) + "\n";
+  const std::string row0 = "0,0,0,0,0.5,0,0,0,0,75,75,10,7000,0,1000\n";
+  auto refusal = [&](const std::string& body) {
+    try {
+      parsePlanCsv(header + body, "p.csv");
+    } catch (const PlanFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal(row0 + "1,1,1,0,nan,0,0,0,0,75,75,10,7000,0,1000\n"), "p.csv:3: column 'V_mps' is not finite");
+  EXPECT_EQ(refusal(row0 + "1,1,1,0,0.5,0,0,0,0,75,75,10,inf,0,1000\n"), "p.csv:3: column 'T_N' is not finite");
+  EXPECT_EQ(refusal(row0 + "1,1,1,0,0.5,0,0,0,0,75,75,10,1e999,0,1000\n"), "p.csv:3: column 'T_N' is not finite");
+  EXPECT_EQ(refusal(row0 + "1,1,1,0,0.5,0,0,0,0,75,75,10\n"), "p.csv:3: expected 15 columns");
+  EXPECT_EQ(refusal(row0 + "1,1,1,0,0.5,0,0,0,0,75,75,10,7000,0,1" + std::string(1, '\0') + "000\n"),
+            "p.csv:3: column 'tau_N' is not a number");
+  EXPECT_EQ(refusal(row0 + row0), "p.csv:3: s_m must increase");
+  EXPECT_EQ(refusal(row0), "p.csv: a plan needs at least 2 rows");
+  EXPECT_EQ(refusal(""), "p.csv: a plan needs at least 2 rows");
+}
+
+}  // namespace
+}  // namespace tiltwing
