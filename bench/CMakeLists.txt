@@ -14,3 +14,8 @@ target_compile_definitions(sim_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOUR
 add_executable(planner_bench planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE tiltwing_app)
 target_compile_definitions(planner_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# batch: Monte Carlo samples per second on 1 and 2 threads (tiltwing batch's thread pool)
+add_executable(batch_bench batch_bench.cpp)
+target_link_libraries(batch_bench PRIVATE tiltwing_app)
+target_compile_definitions(batch_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -100,12 +100,12 @@ batch:
 
 # ---- tuning the tvlqr weights (tiltwing tune) ----
 tune:
-  samples: 8               # the objective's samples: batch samples 0..7 (common random numbers)
+  samples: 16              # the objective's samples: batch samples 0..15 (common random numbers)
   seed: 1
-  validation_samples: 16   # batch samples 8..23, to check the tuned weights beyond the tuning set
+  validation_samples: 32   # batch samples 16..47, to check the tuned weights beyond the tuning set
   algorithm: bobyqa
   max_evaluations: 60
-  range_factor: 10         # each weight within [w/10, 10 w], searched in log space
+  range_factor: 4          # each weight within [w/4, 4 w], searched in log space
   cost:                    # mean over samples of sum (metric / scale)^2
     max_alt_dev_m: 2
     rms_path_dev_m: 1

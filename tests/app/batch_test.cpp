@@ -320,6 +320,12 @@ TEST_F(BatchCli, SampleRangesConcatenateIntoTheWholeBatch) {
   ASSERT_EQ(run(batch("part1", "--samples 3 --first-sample 2 --no-figures --controllers tvlqr")).code, 0);
   const std::string p0 = readFile(dir_ + "/part0/batch.csv"), p1 = readFile(dir_ + "/part1/batch.csv");
   EXPECT_EQ(p0 + p1.substr(p1.find('\n') + 1), readFile(dir_ + "/all/batch.csv"));
+  // the campaign's merge script (docs/evaluation.md) agrees, and catches a job run with another seed
+  const std::string script = std::string(TILTWING_SOURCE_DIR) + "/scripts/merge_batch.py";
+  const std::string parts = " " + dir_ + "/part1/batch.csv " + dir_ + "/part0/batch.csv";
+  EXPECT_EQ(std::system(("python3 " + script + " " + dir_ + "/merged.csv" + parts + " --seed 1 >/dev/null").c_str()), 0);
+  EXPECT_EQ(readFile(dir_ + "/merged.csv"), readFile(dir_ + "/all/batch.csv"));
+  EXPECT_NE(std::system(("python3 " + script + " " + dir_ + "/merged.csv" + parts + " --seed 2 2>/dev/null").c_str()), 0);
 }
 
 TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
