@@ -4,7 +4,7 @@
 //   render:  {video, figures, width, height, fps, camera: side | chase | wide, crf, preset, samples,
 //             speed: auto | FACTOR, auto_max_duration_s, max_duration_s, strip_charts, overlay,
 //             progress, threaded_encode, title, figure_size: [w, h],
-//             scenery: {path, tube, trail, thrust_arrow, markers, tube_m_per_deg, thrust_m_per_kN,
+//             scenery: {path, tube, trail, thrust_arrow, markers, tube_exaggeration, thrust_m_per_kN,
 //                       marker_spacing_m, altitude_spacing_m}}
 //   checks:  a list of strings "METRIC OP NUMBER" (app/checks.h), e.g. - max_alt_dev_m <= 5
 #include <cmath>
@@ -30,7 +30,7 @@ void readScenery(YamlMap& m, ScenerySettings* s) {
   s->trail = m.boolean("trail", s->trail);
   s->thrust_arrow = m.boolean("thrust_arrow", s->thrust_arrow);
   s->markers = m.boolean("markers", s->markers);
-  s->tube_m_per_deg = m.number("tube_m_per_deg", s->tube_m_per_deg, -kAnyNumber, kAnyNumber);
+  s->tube_exaggeration = m.number("tube_exaggeration", s->tube_exaggeration, -kAnyNumber, kAnyNumber);
   s->thrust_m_per_kN = m.number("thrust_m_per_kN", s->thrust_m_per_kN, -kAnyNumber, kAnyNumber);
   s->marker_spacing_m = m.number("marker_spacing_m", s->marker_spacing_m, -kAnyNumber, kAnyNumber);
   s->altitude_spacing_m = m.number("altitude_spacing_m", s->altitude_spacing_m, -kAnyNumber, kAnyNumber);

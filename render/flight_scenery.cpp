@@ -31,15 +31,23 @@ FlightScenery::FlightScenery(const Plan& plan, const FlightLog& log, const Scene
   pz_ = plan.alt;
   const size_t n = plan.size();
   up_z_.resize(n), lo_z_.resize(n), ux_.resize(n), lx_.resize(n);
+  // the gamma tube in space: climbing along gamma_hi (gamma_lo) instead of the tube's centre line from the
+  // start gives an altitude band, drawn about the planned trajectory with its half-widths exaggerated to be
+  // seen (the trajectory's own distance from the tube, the model error, is reported in summary.json)
+  std::vector<double> dz_hi(n, 0.0), dz_lo(n, 0.0);
+  double widest = 0;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double ds = plan.s[k + 1] - plan.s[k];
+    const double mid = std::sin(0.5 * (plan.gamma_hi[k] + plan.gamma_lo[k]));
+    dz_hi[k + 1] = dz_hi[k] + ds * (std::sin(plan.gamma_hi[k]) - mid);
+    dz_lo[k + 1] = dz_lo[k] + ds * (std::sin(plan.gamma_lo[k]) - mid);
+    widest = std::max({widest, std::fabs(dz_hi[k + 1]), std::fabs(dz_lo[k + 1])});
+  }
+  tube_scale_ = s.tube_exaggeration > 0 ? s.tube_exaggeration : widest > 0 ? niceStep(1, 1.0 / widest) : 1;
   for (size_t k = 0; k < n; ++k) {
-    // offset along the path normal (-sin g*, cos g*) by the bound's angle from gamma*, scaled for view
-    const double g = plan.gamma_ref[k];
-    const double up = s.tube_m_per_deg * (plan.gamma_hi[k] - g) * kRadToDeg;
-    const double down = s.tube_m_per_deg * (plan.gamma_lo[k] - g) * kRadToDeg;
-    ux_[k] = plan.x[k] - std::sin(g) * up;
-    up_z_[k] = plan.alt[k] + std::cos(g) * up;
-    lx_[k] = plan.x[k] - std::sin(g) * down;
-    lo_z_[k] = plan.alt[k] + std::cos(g) * down;
+    ux_[k] = lx_[k] = plan.x[k];
+    up_z_[k] = plan.alt[k] + tube_scale_ * dz_hi[k];
+    lo_z_[k] = plan.alt[k] + tube_scale_ * dz_lo[k];
   }
   tx_ = log.x;
   tz_ = log.alt;

@@ -108,7 +108,7 @@ void FrameComposer::drawOverlay(const FlightSample& s) {
     float r, g, b;
   };
   char tube[64], arrow[64];
-  std::snprintf(tube, sizeof(tube), "gamma tube (%g m per deg)", s_.scenery.tube_m_per_deg);
+  std::snprintf(tube, sizeof(tube), "gamma tube, half-width x%g", scenery_.tubeScale());
   std::snprintf(arrow, sizeof(arrow), "thrust (%g m per kN)", s_.scenery.thrust_m_per_kN);
   const Item items[] = {{"planned", 1.0f, 0.93f, 0.35f},
                         {"simulated", 1.0f, 0.45f, 0.15f},

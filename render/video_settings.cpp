@@ -50,7 +50,7 @@ void validateVideoSettings(const VideoSettings& s) {
     bad("max_duration_s", "must be 0 (whole flight) or positive, got " + num(s.max_duration_s));
   }
   const ScenerySettings& c = s.scenery;
-  if (!(c.tube_m_per_deg >= 0) || !std::isfinite(c.tube_m_per_deg)) bad("tube_m_per_deg", "must be >= 0");
+  if (!(c.tube_exaggeration >= 0) || !std::isfinite(c.tube_exaggeration)) bad("tube_exaggeration", "must be >= 0 (0: auto)");
   if (!(c.thrust_m_per_kN > 0) || !std::isfinite(c.thrust_m_per_kN)) bad("thrust_m_per_kN", "must be positive");
   if (!(c.marker_spacing_m > 0)) bad("marker_spacing_m", "must be positive");
   if (!(c.altitude_spacing_m > 0)) bad("altitude_spacing_m", "must be positive");
