@@ -59,7 +59,8 @@ void ProgressBar::draw(long done, bool final) {
   bar.append(static_cast<size_t>(kWidth - filled), '.');
   std::string tail;
   if (final) {
-    tail = "done in " + formatDuration(elapsed);
+    // finished early (an error or an interrupt unwound past the loop): say so instead of "done"
+    tail = (done >= total_ ? "done in " : "stopped after ") + formatDuration(elapsed);
   } else if (done > 0) {
     tail = "ETA " + formatDuration(elapsed / frac - elapsed);
   } else {

@@ -15,7 +15,7 @@ class ProgressBar {
   ProgressBar(std::string label, long total, std::FILE* out = stderr);
   /// Reports `done` steps finished.
   void update(long done);
-  /// Prints the final line with the elapsed time (also called by the destructor).
+  /// Prints the final line with the elapsed time, "done" or "stopped" (also called by the destructor).
   void finish();
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
