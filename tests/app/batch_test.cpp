@@ -4,6 +4,7 @@
 // real tuning that never worsens its cost and writes a controller a scenario can include.
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -283,7 +284,8 @@ struct CliRun {
 class BatchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = ::testing::TempDir() + "batch_cli";
+    // per process: ctest -j runs each case in its own process, and they would clear each other's folder
+    dir_ = ::testing::TempDir() + "batch_cli_" + std::to_string(::getpid());
     std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "'").c_str());
     std::ofstream(dir_ + "/short.yaml") << shortScenario(kBatch);
     // plan once: every batch below flies this plan

@@ -2,6 +2,7 @@
 // no partial output on failure, and sim.csv plus the tracking object on success.
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -26,7 +27,8 @@ struct CliRun {
 };
 
 CliRun tiltwing(const std::string& args) {
-  const std::string log = ::testing::TempDir() + "cli_sim_stderr.txt";
+  // per process: ctest -j runs the cases side by side
+  const std::string log = ::testing::TempDir() + "cli_sim_stderr_" + std::to_string(::getpid()) + ".txt";
   const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + log).c_str());
   std::ifstream in(log);
   std::ostringstream s;
