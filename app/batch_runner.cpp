@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "planner/cancellation.h"
 #include "sim/aero_callback.h"
 #include "sim/model_perturbation.h"
 #include "sim/mujoco_messages.h"
@@ -69,6 +70,7 @@ std::vector<std::vector<SampleRun>> flySamples(const FlightJob& job, const std::
       for (;;) {
         const long k = next.fetch_add(1);
         if (k >= total || stop.load()) break;
+        throwIfCancelled("the batch's samples");  // and the simulator polls within each flight
         const BatchSample& s = samples[static_cast<size_t>(k)];
         applyPerturbation(job.nominal, s.perturbation, sim.plant());
         const AircraftParams plant = perturbParams(job.params, s.perturbation);

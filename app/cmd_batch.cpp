@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "app/batch_metrics.h"
 #include "app/batch_report.h"
@@ -18,7 +17,6 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/interrupt_guard.h"
 #include "app/summary.h"
 #include "planner/atomic_file.h"
 #include "planner/plan_csv.h"
@@ -95,15 +93,9 @@ int runBatch(const std::vector<std::string>& args) {
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   ensureOutputDir(out);
-  const std::vector<std::string> names = {"batch.csv", "summary.json", "plan.csv", "comparison.md"};
-  std::vector<std::string> temporaries;
-  for (const std::string& n : names) temporaries.push_back(out + "/" + n + ".tmp." + std::to_string(::getpid()));
-  for (const char* f : {"batch_histograms", "batch_altitude_overlay", "batch_comparison"}) {
-    temporaries.push_back(out + "/figures/" + f + ".png.tmp." + std::to_string(::getpid()));
-  }
-  // before any worker thread exists (they inherit its signal mask); outputs are atomic, so an
-  // interrupted batch leaves the previous complete files or none
-  InterruptGuard interrupt(temporaries);
+  // SIGINT stops the batch through the cooperative cancellation (planner/cancellation.h): the
+  // samples and the planner poll for it, and every output is atomic, so an interrupted batch leaves
+  // the previous complete files or none and exits 130
 
   std::cerr << "[batch] " << sc.name << ": samples " << first << ".." << first + samples - 1 << ", seed " << seed
             << ", " << workerCount(threads, static_cast<size_t>(samples)) << " threads, controllers";

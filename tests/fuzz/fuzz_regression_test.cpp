@@ -1,13 +1,13 @@
 // Every input the fuzzers ever flagged (regressions/) and every seed (corpus/, scenarios/) replayed
 // through the same readers the fuzzers call: each must be accepted or refused as bad input.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "app/scenario.h"
 #include "planner/plan_csv.h"

@@ -1,7 +1,6 @@
 // The hardening cases of issue 6 through the binary: each bad input or fault gives a message naming
 // its cause and its documented exit code, and leaves complete files or none (docs/hardening.md has
 // the table). Also SIGINT (exit 130, no partial file) and byte-identical reruns.
-#include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,11 +11,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 namespace tiltwing {
 namespace {
@@ -26,6 +26,14 @@ namespace fs = std::filesystem;
 const std::string kBinary = TILTWING_BINARY;
 const std::string kSource = TILTWING_SOURCE_DIR;
 const std::string kModel = kSource + "/models/vahana.xml";
+
+// a batch section: gusts, turbulence and model errors drawn per sample
+const std::string kBatch =
+    "batch:\n"
+    "  controllers: [open_loop, tvlqr]\n"
+    "  gust: {amplitude_mps: {uniform: [1, 4]}, start_m: {uniform: [10, 60]}, direction_deg: {choice: [-90, 90]}}\n"
+    "  turbulence: {w20_mps: {uniform: [0, 7.7]}}\n"
+    "  perturb: {mass: {uniform_pct: 10}, lift: {uniform_pct: 10}, drag: {uniform_pct: 10}}\n";
 
 struct Result {
   int code;
@@ -450,6 +458,15 @@ TEST_F(Hardening, SigintStopsTheSimulationWith130AndKeepsThePlansFiles) {
   EXPECT_EQ(slurp(out_ + "/summary.json"), summary) << "the plan's summary must be untouched";
 }
 
+TEST_F(Hardening, SigintStopsABatchWith130AndNoFile) {
+  // many samples on every core: the signal lands while they fly
+  const Result r = interrupt("batch '" + scenario("", kBatch) + "' --samples 100000 --out '" + out_ + "'",
+                             dir_ + "/stderr.txt", "[batch] flying", std::chrono::milliseconds(500));
+  EXPECT_EQ(r.code, 130) << r.err;
+  EXPECT_HAS(r.err, "tiltwing batch: interrupted by SIGINT during the ");
+  EXPECT_TRUE(filesUnder(out_).empty());
+}
+
 // ---- reproducibility ----
 
 TEST_F(Hardening, TwoRunsGiveByteIdenticalPlanAndSimCsv) {
@@ -468,6 +485,19 @@ TEST_F(Hardening, TwoRunsGiveByteIdenticalPlanAndSimCsv) {
     EXPECT_GT(a.size(), 1000u) << f;
     EXPECT_TRUE(a == b) << f << " differs between two runs of the same scenario";
   }
+}
+
+TEST_F(Hardening, TwoBatchesGiveByteIdenticalBatchCsv) {
+  // gusts, turbulence and model errors drawn from the seed; two threads, so the order varies
+  const std::string sc = scenario("", kBatch);
+  for (const char* d : {"/a", "/b"}) {
+    const Result r = run("batch '" + sc + "' --samples 4 --threads 2 --no-figures --out '" + dir_ + d + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const std::string a = slurp(dir_ + "/a/batch.csv"), b = slurp(dir_ + "/b/batch.csv");
+  EXPECT_GT(a.size(), 200u);
+  EXPECT_TRUE(a == b) << "batch.csv differs between two runs of the same scenario";
+  EXPECT_TRUE(slurp(dir_ + "/a/plan.csv") == slurp(dir_ + "/b/plan.csv"));
 }
 
 }  // namespace
