@@ -10,6 +10,7 @@
 //   tune:  {samples, seed, validation_samples, algorithm: bobyqa | cobyla, max_evaluations,
 //           range_factor, weights: [along_m, ...], cost: {METRIC: scale, ...}, failure_cost}
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <string>
 

@@ -18,6 +18,20 @@
 
 namespace tw = tiltwing;
 
+namespace {
+
+// the 1-minute load average, printed with each round: on a shared machine it says which rounds count
+double loadAverage() {
+  double l = -1;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = -1;
+    std::fclose(f);
+  }
+  return l;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   const long samples = argc > 1 ? std::atol(argv[1]) : 40;
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
@@ -61,8 +75,8 @@ int main(int argc, char** argv) {
         }
         physics_share = std::max(physics_share, stepping / wall);
       }
-      std::printf("  round %d, %d thread%s: %6.2f s, %6.2f samples/s (%6.2f simulations/s)\n", r + 1, threads,
-                  threads > 1 ? "s" : " ", wall, rate, 2 * rate);
+      std::printf("  round %d, %d thread%s: %6.2f s, %6.2f samples/s (%6.2f simulations/s), load average %.2f\n", r + 1,
+                  threads, threads > 1 ? "s" : " ", wall, rate, 2 * rate, loadAverage());
     }
   }
   std::printf("best: 1 thread %.2f samples/s, 2 threads %.2f samples/s, speed-up %.2fx; physics loop %.0f%% of a "
