@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tiltwing {
 
@@ -9,6 +10,9 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kMaxSlopeDeg = 85.0;  // beyond this the x-parameterisation is too ill-conditioned
+// the dense tables hold a point per centimetre: 20 km is 2e6 points (48 MB); 1000 km once took 2.4 GB
+// and 15 s before any check, and three such segments ended in std::bad_alloc
+constexpr double kMaxExtentM = 20000.0;
 
 // index i with v[i] <= t < v[i+1], clamped to [0, n-2]
 size_t bracket(const std::vector<double>& v, double t) {
@@ -80,6 +84,12 @@ Path::Path(const PathSpec& spec) : spec_(spec) {
       break;
   }
   if (!(x_end > 0) || !std::isfinite(x_end)) throw PathError("path: its horizontal length must be positive and finite");
+  if (x_end > kMaxExtentM) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "path: it extends %.6g m horizontally; at most %.0f m (20 km) are supported", x_end,
+                  kMaxExtentM);
+    throw PathError(buf);
+  }
 
   // dense tables: Simpson-free but fine (~1 cm) chords give arc length to ~1e-8 relative
   const size_t n = std::max<size_t>(2001, static_cast<size_t>(std::ceil(x_end / 0.01)) + 1);

@@ -33,7 +33,7 @@ struct PathSpec {
 /// A path alt(x), x from 0 to x_end, with arc length tables; altitude positive up.
 class Path {
  public:
-  /// Builds the path; throws PathError if it is empty, doubles back or is vertical.
+  /// Builds the path; throws PathError if it is empty, doubles back, is vertical or extends beyond 20 km.
   explicit Path(const PathSpec& spec);
 
   double length() const { return s_.back(); }  ///< total arc length [m]

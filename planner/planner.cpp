@@ -455,7 +455,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
                 sol.iterations, t_solve));
         res.status = sol.status;
         res.diagnosis = sol.message;
-        if (!trim_note.empty()) {
+        // an iteration limit is its own cause: the hint would send the user after the wrong setting
+        if (!trim_note.empty() && sol.status != SolveStatus::IterationLimit) {
           res.diagnosis += ". Likely cause: " + trim_note +
                            ". The wing cannot carry the weight within the alpha_e bound there: a backward transition "
                            "needs a climbing path (NOTES.md), or relax tube.alpha_e_max_deg";

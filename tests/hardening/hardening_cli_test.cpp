@@ -223,6 +223,10 @@ TEST_F(Hardening, PathThatDoublesBackIsBadInput) {
           "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "key 'path.waypoints': waypoint 2 doubles back: x must increase strictly");
+  // and one too long for the path's tables (1000 km once took 2.4 GB before any check)
+  const Result l = run("plan '" + scenario("", "", "  type: level\n  length_m: 1000000\n") + "' --out '" + out_ + "'");
+  EXPECT_EQ(l.code, 2) << l.err;
+  EXPECT_HAS(l.err, "key 'path': path: it extends 1e+06 m horizontally; at most 20000 m (20 km) are supported");
   EXPECT_FALSE(fs::exists(out_));
 }
 
