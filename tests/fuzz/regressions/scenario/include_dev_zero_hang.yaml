@@ -1,0 +1,5 @@
+name: inc
+include: /dev/zero
+aircraft: ../models/vahana.xml
+path: {type: level, length_m: 100}
+boundary: {V0_mps: 0.5, Vf_mps: 20, iw0_deg: 75}
