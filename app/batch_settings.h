@@ -72,12 +72,13 @@ struct BatchSettings {
 
 /// Section `tune`: tuning the tvlqr weights (app/controller_tuner.h).
 struct TuneSettings {
-  long samples = 8;                           // gust samples of the objective (common random numbers)
+  long samples = 16;                          // gust samples of the objective (common random numbers);
+                                              // 8 over-fitted forward_gusts (docs/evaluation.md)
   uint64_t seed = 1;                          // their batch seed (samples 0..samples-1 of the batch)
-  long validation_samples = 16;               // fresh samples (after the tuning ones) to check the result
+  long validation_samples = 32;               // fresh samples (after the tuning ones) to check the result
   std::string algorithm = "bobyqa";           // bobyqa (LN_BOBYQA) | cobyla (LN_COBYLA)
   int max_evaluations = 60;                   // objective evaluations (each designs and flies all samples)
-  double range_factor = 10;                   // each weight searched within [w / f, w f], in log space
+  double range_factor = 4;                    // each weight searched within [w / f, w f], in log space
   std::vector<std::string> weights = {"along_m", "cross_m", "speed_mps", "normal_speed_mps",
                                       "iw_deg", "iw_rate_dps", "thrust_N", "torque_Nm"};  // tuned ones
   std::map<std::string, double> cost = {      // cost = mean over samples of sum (metric / scale)^2,
