@@ -63,6 +63,7 @@ std::vector<ControllerType> batchControllers(const Scenario& sc, const std::vect
 
 std::unique_ptr<TrackingDesign> designController(const mjModel* nominal, const AircraftParams& params,
                                                  const Plan& plan, const Scenario& sc, const ControllerSettings& c) {
+  checkSimulationSize(sc, plan, c, nominal->opt.timestep);  // every sample flies as long as the plan
   try {
     return std::make_unique<TrackingDesign>(nominal, params, plan, sc.sim, c);
   } catch (const SimInputError& e) {

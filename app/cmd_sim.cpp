@@ -69,17 +69,37 @@ void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::s
   requireWithin(plan.gamma, kDeg, -180, 180, "gamma_deg", "angle range", plan_name);
 }
 
-SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller) {
-  // the log and the controller's gains are held in memory: bound the flight (a plan's t_s of 1e12
-  // once ended in std::bad_alloc)
-  constexpr double kMaxFlight_s = 3600;
+void checkSimulationSize(const Scenario& sc, const Plan& plan, const ControllerSettings& controller,
+                         double model_timestep_s) {
+  // the log, the controller's linearisations and gains are held in memory, and the steps take time:
+  // a plan's t_s of 1e12 once ended in std::bad_alloc (exit 10)
+  constexpr double kMaxFlightS = 3600, kMaxLogRows = 2e6, kMaxTicks = 4e5, kMaxSteps = 5e7;
   const double flight = plan.t.back() - plan.t.front() + sc.sim.extra_time_s;
-  if (!(flight <= kMaxFlight_s)) {
-    throw ScenarioError(sc.file + ": the plan lasts " + num(plan.t.back() - plan.t.front()) + " s (plus " +
-                        num(sc.sim.extra_time_s) + " s of sim.extra_time_s): more than the simulator's limit of " +
-                        num(kMaxFlight_s) + " s of flight");
+  const std::string lasts = "the plan lasts " + num(plan.t.back() - plan.t.front()) + " s (plus " +
+                            num(sc.sim.extra_time_s) + " s of sim.extra_time_s)";
+  if (!(flight <= kMaxFlightS)) {
+    throw ScenarioError(sc.file + ": " + lasts + ": more than the simulator's limit of " + num(kMaxFlightS) +
+                        " s of flight");
   }
+  const double dt = sc.sim.timestep_s > 0 ? sc.sim.timestep_s : model_timestep_s;
+  if (flight * sc.sim.log_hz > kMaxLogRows) {
+    throw ScenarioError(sc.file + ": " + lasts + ": at sim.log_hz = " + num(sc.sim.log_hz) + " sim.csv would have " +
+                        num(flight * sc.sim.log_hz) + " rows, more than " + num(kMaxLogRows));
+  }
+  if (flight * controller.rate_hz > kMaxTicks) {
+    throw ScenarioError(sc.file + ": " + lasts + ": at controller.rate_hz = " + num(controller.rate_hz) +
+                        " that is " + num(flight * controller.rate_hz) + " control ticks, more than " +
+                        num(kMaxTicks));
+  }
+  if (dt > 0 && flight / dt > kMaxSteps) {
+    throw ScenarioError(sc.file + ": " + lasts + ": at a physics step of " + num(dt) + " s that is " +
+                        num(flight / dt) + " steps, more than " + num(kMaxSteps));
+  }
+}
+
+SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSettings& controller) {
   const UniqueMjModel model = loadModel(sc.aircraft);
+  checkSimulationSize(sc, plan, controller, model->opt.timestep);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   SimResult r;
   try {

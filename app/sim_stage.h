@@ -16,6 +16,12 @@ namespace tiltwing {
 /// speed, thrust or torque lies far (1.5x) outside the limits of the scenario's aircraft.
 void checkPlanMatchesScenario(const Plan& plan, const Scenario& sc, const std::string& plan_name);
 
+/// Throws ScenarioError (exit code 2) if simulating `plan` would not fit in time or memory: more than
+/// an hour of flight, 2e6 rows of sim.csv, 4e5 control ticks or 5e7 physics steps (`model_timestep_s`
+/// unless sim.timestep_s is set).
+void checkSimulationSize(const Scenario& sc, const Plan& plan, const ControllerSettings& controller,
+                         double model_timestep_s);
+
 /// Simulates `plan` for scenario `sc` with `controller` (the scenario's, possibly overridden),
 /// printing a progress line to stderr. Bad settings, and flights longer than an hour, throw
 /// ScenarioError; sim outcomes are in status.

@@ -124,12 +124,13 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
   }
   if (bc.gamma0 < p.gamma_min || bc.gamma0 > p.gamma_max) throw PlannerInputError("boundary: gamma0_deg out of range");
   const double length = path.length();
-  long steps = s.mesh.steps;
-  if (s.mesh.step_m > 0) steps = static_cast<long>(std::ceil(length / s.mesh.step_m - 1e-9));
-  if (steps < 2) throw PlannerInputError("mesh: needs at least 2 steps");
-  if (steps > s.mesh.max_points) {
-    throw PlannerInputError(fmt("mesh: %ld steps exceed mesh.max_points = %ld", steps, s.mesh.max_points));
+  // counted as a double first: a tiny step_m (1e-300 is in the reader's range) overflows a long
+  const double n_steps = s.mesh.step_m > 0 ? std::ceil(length / s.mesh.step_m - 1e-9) : double(s.mesh.steps);
+  if (n_steps > static_cast<double>(s.mesh.max_points)) {
+    throw PlannerInputError(fmt("mesh: %.15g steps exceed mesh.max_points = %ld", n_steps, s.mesh.max_points));
   }
+  const long steps = static_cast<long>(n_steps);
+  if (steps < 2) throw PlannerInputError("mesh: needs at least 2 steps");
 
   // ---- DC table (Algorithm 1, first line) ----
   auto t0 = Clock::now();

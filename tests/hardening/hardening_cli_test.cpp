@@ -265,6 +265,10 @@ TEST_F(Hardening, MeshStepCountsAtTheExtremesAreBadInput) {
   r = run("plan '" + scenario("", "", "", kModel, "  step_m: 1.0e-5\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "mesh: 12000000 steps exceed mesh.max_points");
+  // a step so small that the count once overflowed a long (undefined behaviour)
+  r = run("plan '" + scenario("", "", "", kModel, "  step_m: 1.0e-300\n") + "' --out '" + out_ + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_HAS(r.err, "mesh: 1.2e+302 steps exceed mesh.max_points = 200000");
   EXPECT_FALSE(fs::exists(out_));
 }
 
@@ -366,6 +370,14 @@ TEST_F(Hardening, PlansFarOutsideTheAircraftsLimitsOrTooLongAreBadInput) {
   r = run("sim '" + sc + "' --plan '" + planWithCell(rows - 1, "t_s", "1e12") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "the plan lasts 1e+12 s (plus 0 s of sim.extra_time_s): more than the simulator's limit of 3600 s");
+  // within the hour, but too many rows, or too many steps, to hold or to wait for
+  r = run("sim '" + scenario("", "sim:\n  log_hz: 10000\n  extra_time_s: 3000\n") + "' --plan '" + plan() +
+          "' --out '" + out_ + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_HAS(r.err, "at sim.log_hz = 10000 sim.csv would have 3.00");
+  r = run("sim '" + scenario("", "sim:\n  timestep_s: 1.0e-300\n") + "' --plan '" + plan() + "' --out '" + out_ + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_HAS(r.err, "at a physics step of 1e-300 s that is ");
   EXPECT_FALSE(fs::exists(out_));
 }
 
