@@ -16,7 +16,6 @@ add_library(tiltwing_app
   cmd_tune.cpp
   controller_tuner.cpp
   derivative_free.cpp
-  interrupt_guard.cpp
   junit_report.cpp
   scenario.cpp
   scenario_batch.cpp
