@@ -22,6 +22,14 @@ if(TILTWING_SANITIZE OR TILTWING_BUILD_FUZZ)
   # any undefined behaviour aborts (a test failure, a fuzzer crash); suppressions: tests/sanitizers/
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # g++'s 'undefined' leaves out double-to-integer overflow (clang's includes it): the cast of a
+    # value read from a scenario is exactly where that bites
+    add_compile_options(-fsanitize=float-cast-overflow)
+    # g++ 12 under -fsanitize=address reports std::function inside <regex> as maybe-uninitialized
+    # (a known false positive of the instrumented code); the default build keeps the warning
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(TILTWING_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# libFuzzer job: builds the two fuzz targets (CMakePresets.json "fuzz": clang 14, ASan + UBSan),
+# seeds their corpora from scenarios/*.yaml and tests/fuzz/corpus/ (plus a fresh plan.csv when
+# build/bin/tiltwing exists), and runs each for FUZZ_SECONDS (default 60). Prints the executions
+# per target; fails if a target found a crash, a leak or a hang, leaving the input under
+# build-fuzz/run/ to be added to tests/fuzz/regressions/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${FUZZ_SECONDS:-60}"
+bash scripts/install-deps.sh
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j"$(nproc)" >build-fuzz/build.log 2>&1 || { tail -40 build-fuzz/build.log; exit 1; }
+
+work=build-fuzz/run
+rm -rf "$work"
+mkdir -p "$work/corpus_scenario" "$work/corpus_plan_csv" "$work/artifacts"
+cp scenarios/*.yaml "$work/corpus_scenario/"
+cp tests/fuzz/corpus/plan_csv/* "$work/corpus_plan_csv/"
+cp tests/fuzz/regressions/scenario/* "$work/corpus_scenario/" 2>/dev/null || true
+cp tests/fuzz/regressions/plan_csv/* "$work/corpus_plan_csv/" 2>/dev/null || true
+rm -f "$work"/corpus_*/README.md
+if [ -x build/bin/tiltwing ]; then
+  # a real plan, cut to its first rows (libFuzzer mutates small inputs faster)
+  if build/bin/tiltwing plan scenarios/forward_ci.yaml --out "$work/plan" 2>/dev/null; then
+    head -25 "$work/plan/plan.csv" > "$work/corpus_plan_csv/forward_ci_head.csv"
+  fi
+fi
+
+status=0
+for target in scenario plan_csv; do
+  log="$work/fuzz_$target.log"
+  # -timeout: an input slower than 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug too
+  if ! "build-fuzz/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -dict="tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts/$target-" \
+      "$work/corpus_$target" >"$log" 2>&1; then
+    status=1
+    echo "fuzz_$target: FOUND A PROBLEM (see $log; the input is in $work/artifacts/):"
+    grep -E "ERROR|fuzz_$target:|SUMMARY|Test unit written" "$log" | head -20 || true
+  fi
+  runs=$(grep -oE "stat::number_of_executed_units: *[0-9]+" "$log" | grep -oE "[0-9]+$" | tail -1 || true)
+  cov=$(grep -oE "cov: [0-9]+" "$log" | tail -1 || true)
+  echo "fuzz_$target: ${runs:-?} executions in ${seconds} s (${cov:-cov: ?}, corpus $(ls "$work/corpus_$target" | wc -l) inputs)"
+done
+exit "$status"
