@@ -365,6 +365,8 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
   auto* opt = app->Options().operator->();
   opt->SetStringValue("sb", "yes");
   opt->SetIntegerValue("print_level", s.print_level);
+  // with IPOPT's output on, also say where the time goes (function evaluations against the linear solver)
+  if (s.print_level > 0) opt->SetStringValue("print_timing_statistics", "yes");
   opt->SetStringValue("linear_solver", "mumps");
   // AMD ordering: the KKT matrix is banded along the path; measured 2x faster than the automatic choice
   opt->SetIntegerValue("mumps_pivot_order", 0);
