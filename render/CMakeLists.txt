@@ -5,6 +5,7 @@ add_library(tiltwing_render
   batch_figures.cpp
   camera_rig.cpp
   figure_canvas.cpp
+  figure_style.cpp
   figures.cpp
   flight_log.cpp
   flight_scenery.cpp

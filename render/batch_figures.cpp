@@ -7,73 +7,20 @@
 
 #include "planner/atomic_file.h"
 #include "render/figure_canvas.h"
+#include "render/figure_style.h"
 
 namespace tiltwing {
 
 namespace {
 
-struct Rgb {
-  float r, g, b;
-};
 // colour-blind-safe (Okabe-Ito) line colours on white, one per controller
-constexpr Rgb kPalette[] = {{0.90f, 0.50f, 0.0f}, {0.0f, 0.45f, 0.70f}, {0.0f, 0.62f, 0.45f},
-                            {0.80f, 0.25f, 0.15f}, {0.60f, 0.35f, 0.65f}};
-constexpr Rgb kBlack{0.1f, 0.1f, 0.1f}, kRed{0.80f, 0.10f, 0.10f};
+constexpr Rgb kPalette[] = {kOrange, kBlue, kGreen, kRed, kPurple};
+// thresholds: a deeper red than the palette's, which the controllers use
+constexpr Rgb kThresholdRed{0.80f, 0.10f, 0.10f};
 
 Rgb colourOf(size_t i) { return kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))]; }
 // a trace colour: the controller's, paled towards white so that 200 overlapping traces stay readable
 Rgb pale(Rgb c) { return {0.45f * c.r + 0.55f, 0.45f * c.g + 0.55f, 0.45f * c.b + 0.55f}; }
-
-// widens [mn, mx] to a 1-2-2.5-5 grid of at most `max_intervals`; returns the grid line count
-int niceAxis(double mn, double mx, float* lo, float* hi, double min_span, int max_intervals) {
-  if (!(mx - mn >= min_span)) {
-    const double c = 0.5 * (mn + mx);
-    mn = c - 0.5 * min_span;
-    mx = c + 0.5 * min_span;
-  }
-  const double mag = std::pow(10.0, std::floor(std::log10((mx - mn) / max_intervals)));
-  double step = mag;
-  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0, 20.0}) {
-    step = f * mag;
-    if (std::ceil(mx / step - 1e-9) - std::floor(mn / step + 1e-9) <= max_intervals) break;
-  }
-  const double a = std::floor(mn / step + 1e-9) * step, b = std::ceil(mx / step - 1e-9) * step;
-  *lo = static_cast<float>(a);
-  *hi = static_cast<float>(b);
-  return static_cast<int>(std::lround((b - a) / step)) + 1;
-}
-
-// a tick format with as many decimals as the grid step needs
-void tickFormat(char* fmt, size_t n, float lo, float hi, int grid) {
-  const double step = (hi - lo) / std::max(1, grid - 1);
-  int dec = 0;
-  while (dec < 4 && std::fabs(step * std::pow(10.0, dec) - std::round(step * std::pow(10.0, dec))) >
-                        1e-6 * std::pow(10.0, dec)) {
-    ++dec;
-  }
-  std::snprintf(fmt, n, "%%.%df", dec);
-}
-
-std::unique_ptr<mjvFigure> makeFigure(const std::string& title, const std::string& xlabel) {
-  auto f = std::make_unique<mjvFigure>();
-  mjv_defaultFigure(f.get());
-  std::snprintf(f->title, sizeof(f->title), "%s", title.c_str());
-  std::snprintf(f->xlabel, sizeof(f->xlabel), "%s", xlabel.c_str());
-  f->flg_legend = 1;
-  f->flg_extend = 0;
-  f->flg_ticklabel[0] = f->flg_ticklabel[1] = 1;
-  f->linewidth = 2;
-  f->gridwidth = 1;
-  const float white[4] = {1, 1, 1, 1}, pane[4] = {0.985f, 0.985f, 0.985f, 1}, legend[4] = {1, 1, 1, 0.85f};
-  std::memcpy(f->figurergba, white, sizeof(white));
-  std::memcpy(f->panergba, pane, sizeof(pane));
-  std::memcpy(f->legendrgba, legend, sizeof(legend));
-  const float text[3] = {0.12f, 0.12f, 0.12f}, grid[3] = {0.82f, 0.82f, 0.82f};
-  std::memcpy(f->textrgb, text, sizeof(text));
-  std::memcpy(f->gridrgb, grid, sizeof(grid));
-  std::snprintf(f->minwidth, sizeof(f->minwidth), "%s", "-0000");
-  return f;
-}
 
 void setAxes(mjvFigure* f, double x0, double x1, double y0, double y1) {
   f->gridsize[0] = niceAxis(x0, x1, &f->range[0][0], &f->range[0][1], 1e-9, 8);
@@ -97,23 +44,6 @@ int addLine(mjvFigure* f, int n, const std::vector<double>& x, const std::vector
   return n + 1;
 }
 
-// a grid of panes under a heading band
-class Sheet {
- public:
-  Sheet(FigureCanvas& c, const std::string& heading, int cols, int rows) : c_(c), cols_(cols), rows_(rows) {
-    c_.clear(1, 1, 1);
-    head_ = c_.context().charHeightBig + 24;
-    c_.label({0, c_.height() - head_, c_.width(), head_}, heading, true, 0.1f, 0.1f, 0.1f);
-  }
-  mjrRect cell(int col, int row) const {  // row 0 at the top
-    const int m = 12, w = (c_.width() - m) / cols_, h = (c_.height() - head_ - m) / rows_;
-    return {m + col * w, c_.height() - head_ - (row + 1) * h, w - m, h - m};
-  }
-
- private:
-  FigureCanvas& c_;
-  int cols_, rows_, head_;
-};
 
 void gridShape(size_t n, int* cols, int* rows) {
   *cols = n <= 1 ? 1 : n <= 4 ? 2 : n <= 9 ? 3 : 4;
@@ -125,8 +55,8 @@ void gridShape(size_t n, int* cols, int* rows) {
 int addThreshold(mjvFigure* f, int line, const BatchPanel& p, double h) {
   if (!std::isfinite(p.threshold)) return line;
   const double t = p.threshold;
-  if (p.threshold_both_signs) return addLine(f, line, {-t, -t, -t, t, t}, {h, 0, 0, 0, h}, kRed, "threshold (+-)");
-  return addLine(f, line, {t, t}, {0, h}, kRed, "threshold");
+  if (p.threshold_both_signs) return addLine(f, line, {-t, -t, -t, t, t}, {h, 0, 0, 0, h}, kThresholdRed, "threshold (+-)");
+  return addLine(f, line, {t, t}, {0, h}, kThresholdRed, "threshold");
 }
 
 // the span of every finite value of a panel (and its threshold)
@@ -161,7 +91,7 @@ void histogramSheet(FigureCanvas& c, const BatchFigureData& d, const std::string
   Sheet sheet(c, d.title + ": histograms of the key metrics", cols, rows);
   for (size_t p = 0; p < d.panels.size(); ++p) {
     const BatchPanel& panel = d.panels[p];
-    auto f = makeFigure(panel.title, panel.name + " (count per bin)");
+    auto f = makeFigure(panel.title, panel.name + " (count per bin)", 2);
     double lo = 0, hi = 1;
     size_t n_max = 0;
     for (const BatchSeries& s : panel.series) n_max = std::max(n_max, s.values.size());
@@ -213,7 +143,7 @@ void overlaySheet(FigureCanvas& c, const BatchFigureData& d, const std::string& 
     const std::vector<AltitudeTrace> none;
     const std::vector<AltitudeTrace>& traces = k < d.traces.size() ? d.traces[k] : none;
     const std::string name = k < d.controllers.size() ? d.controllers[k] : "";
-    auto f = makeFigure(name + ": altitude [m]", "time t [s]");
+    auto f = makeFigure(name + ": altitude [m]", "time t [s]", 2);
     f->flg_barplot = 1;
     f->linewidth = 1;
     // line 0 is drawn last (on top): the plan; the samples fill lines 1..
@@ -261,7 +191,7 @@ void comparisonSheet(FigureCanvas& c, const BatchFigureData& d, const std::strin
   Sheet sheet(c, d.title + ": controllers compared, CDFs over the same samples", cols, rows);
   for (size_t p = 0; p < d.panels.size(); ++p) {
     const BatchPanel& panel = d.panels[p];
-    auto f = makeFigure(panel.title, panel.name + " (CDF)");
+    auto f = makeFigure(panel.title, panel.name + " (CDF)", 2);
     double lo = 0, hi = 1;
     const bool any = panelSpan(panel, &lo, &hi);
     int line = 0;

@@ -8,6 +8,7 @@
 
 #include "planner/atomic_file.h"
 #include "render/figure_canvas.h"
+#include "render/figure_style.h"
 
 namespace tiltwing {
 
@@ -15,68 +16,11 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
-struct Rgb {
-  float r, g, b;
-};
-// colour-blind-safe (Okabe-Ito) line colours on white
-constexpr Rgb kBlue{0.0f, 0.45f, 0.70f}, kOrange{0.90f, 0.50f, 0.0f}, kGreen{0.0f, 0.62f, 0.45f},
-    kRed{0.80f, 0.25f, 0.15f}, kPurple{0.60f, 0.35f, 0.65f}, kGrey{0.45f, 0.45f, 0.45f}, kBlack{0.1f, 0.1f, 0.1f};
-
 struct Line {
   std::vector<double> x, y;
   Rgb color;
   std::string name;
 };
-
-// widens [mn, mx] to a 1-2-2.5-5 grid with at most `max_intervals`; returns the grid line count
-int niceAxis(double mn, double mx, float* lo, float* hi, double min_span, int max_intervals) {
-  if (!(mx - mn >= min_span)) {
-    const double c = 0.5 * (mn + mx);
-    mn = c - 0.5 * min_span;
-    mx = c + 0.5 * min_span;
-  }
-  const double mag = std::pow(10.0, std::floor(std::log10((mx - mn) / max_intervals)));
-  double step = mag;
-  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0, 20.0}) {
-    step = f * mag;
-    if (std::ceil(mx / step - 1e-9) - std::floor(mn / step + 1e-9) <= max_intervals) break;
-  }
-  const double a = std::floor(mn / step + 1e-9) * step, b = std::ceil(mx / step - 1e-9) * step;
-  *lo = static_cast<float>(a);
-  *hi = static_cast<float>(b);
-  return static_cast<int>(std::lround((b - a) / step)) + 1;
-}
-
-// a tick format with as many decimals as the grid step needs
-void tickFormat(char* fmt, size_t n, float lo, float hi, int grid) {
-  const double step = (hi - lo) / std::max(1, grid - 1);
-  // the fewest decimals that show every tick exactly (2.5 needs one, 0.25 two)
-  int dec = 0;
-  while (dec < 4 && std::fabs(step * std::pow(10.0, dec) - std::round(step * std::pow(10.0, dec))) > 1e-6 * std::pow(10.0, dec)) ++dec;
-  std::snprintf(fmt, n, "%%.%df", dec);
-}
-
-std::unique_ptr<mjvFigure> makeFigure(const std::string& title, const std::string& xlabel) {
-  auto f = std::make_unique<mjvFigure>();
-  mjv_defaultFigure(f.get());
-  std::snprintf(f->title, sizeof(f->title), "%s", title.c_str());
-  std::snprintf(f->xlabel, sizeof(f->xlabel), "%s", xlabel.c_str());
-  f->flg_legend = 1;
-  f->flg_extend = 0;
-  f->flg_ticklabel[0] = f->flg_ticklabel[1] = 1;
-  f->linewidth = 3;
-  f->gridwidth = 1;
-  const float white[4] = {1, 1, 1, 1}, pane[4] = {0.985f, 0.985f, 0.985f, 1}, legend[4] = {1, 1, 1, 0.85f};
-  std::memcpy(f->figurergba, white, sizeof(white));
-  std::memcpy(f->panergba, pane, sizeof(pane));
-  std::memcpy(f->legendrgba, legend, sizeof(legend));
-  // mjr_figure colours the tick labels with textrgb[0] in all channels: keep the text grey
-  const float text[3] = {0.12f, 0.12f, 0.12f}, grid[3] = {0.82f, 0.82f, 0.82f};
-  std::memcpy(f->textrgb, text, sizeof(text));
-  std::memcpy(f->gridrgb, grid, sizeof(grid));
-  std::snprintf(f->minwidth, sizeof(f->minwidth), "%s", "-0000");
-  return f;
-}
 
 // copies lines into the figure (thinned to mjvFigure's budget) and fixes nice ranges
 void setLines(mjvFigure* f, const std::vector<Line>& lines, double min_yspan, int y_intervals = 5,
@@ -131,23 +75,6 @@ std::vector<double> degrees(const std::vector<double>& r) {
   return d;
 }
 
-// a figure of panels in a grid, with a heading band on top
-class Sheet {
- public:
-  Sheet(FigureCanvas& c, const std::string& heading, int cols, int rows) : c_(c), cols_(cols), rows_(rows) {
-    c_.clear(1, 1, 1);
-    head_ = c_.context().charHeightBig + 24;
-    c_.label({0, c_.height() - head_, c_.width(), head_}, heading, true, 0.1f, 0.1f, 0.1f);
-  }
-  mjrRect cell(int col, int row) const {  // row 0 at the top
-    const int m = 12, w = (c_.width() - m) / cols_, h = (c_.height() - head_ - m) / rows_;
-    return {m + col * w, c_.height() - head_ - (row + 1) * h, w - m, h - m};
-  }
-
- private:
-  FigureCanvas& c_;
-  int cols_, rows_, head_;
-};
 
 // markers: a closed '+' at each point, drawn as part of one line strip through the points
 Line withMarkers(const Line& l, double dx, double dy) {
@@ -172,18 +99,18 @@ void iterationAxis(mjvFigure* f, size_t n) {
 
 void figure3(FigureCanvas& c, const Plan& p, const std::string& path) {
   Sheet sheet(c, "Fig. 3  planned transition against time", 2, 2);
-  auto v = makeFigure("airspeed V [m/s]", "time t [s]");
+  auto v = makeFigure("airspeed V [m/s]", "time t [s]", 3);
   setLines(v.get(), {{p.t, p.v, kBlue, "V"}}, 1);
   c.draw(sheet.cell(0, 0), v.get());
-  auto t = makeFigure("thrust T [N]", "time t [s]");
+  auto t = makeFigure("thrust T [N]", "time t [s]", 3);
   setLines(t.get(), {{p.t, p.thrust, kRed, "T"}}, 100);
   c.draw(sheet.cell(1, 0), t.get());
-  auto a = makeFigure("tiltwing angle i_w, flight path angle gamma and gamma* [deg]", "time t [s]");
+  auto a = makeFigure("tiltwing angle i_w, flight path angle gamma and gamma* [deg]", "time t [s]", 3);
   setLines(a.get(), {{p.t, degrees(p.iw), kBlue, "i_w"},
                      {p.t, degrees(p.gamma), kOrange, "gamma"},
                      {p.t, degrees(p.gamma_ref), kGrey, "gamma* (path)"}}, 5);
   c.draw(sheet.cell(0, 1), a.get());
-  auto b = makeFigure("angle of attack alpha and effective alpha_e [deg]", "time t [s]");
+  auto b = makeFigure("angle of attack alpha and effective alpha_e [deg]", "time t [s]", 3);
   setLines(b.get(), {{p.t, degrees(p.alpha), kGreen, "alpha"}, {p.t, degrees(p.alpha_e), kPurple, "alpha_e"}}, 5);
   c.draw(sheet.cell(1, 1), b.get());
   c.savePng(path);
@@ -191,7 +118,7 @@ void figure3(FigureCanvas& c, const Plan& p, const std::string& path) {
 
 void figure4(FigureCanvas& c, const Plan& p, const std::string& path) {
   Sheet sheet(c, "Fig. 4  planned path with thrust vectors", 1, 1);
-  auto f = makeFigure("altitude [m];  arrows: thrust, length proportional to T, at angle theta + i_w", "horizontal distance x [m]");
+  auto f = makeFigure("altitude [m];  arrows: thrust, length proportional to T, at angle theta + i_w", "horizontal distance x [m]", 3);
   const mjrRect cell = sheet.cell(0, 0);
   Line pathLine{p.x, p.alt, kBlue, "path"};
   // first pass fixes the axes so the vectors can be aimed in screen space
@@ -240,7 +167,7 @@ void figure4(FigureCanvas& c, const Plan& p, const std::string& path) {
 
 void figure5(FigureCanvas& c, const Plan& p, const std::vector<IterationPoint>& it, const std::string& path) {
   Sheet sheet(c, "Fig. 5  gamma tube: bounds along the plan, and its widest point against iteration", 2, 1);
-  auto b = makeFigure("tube bounds gamma_lo, gamma_hi and gamma* [deg]", "time t [s]");
+  auto b = makeFigure("tube bounds gamma_lo, gamma_hi and gamma* [deg]", "time t [s]", 3);
   setLines(b.get(), {{p.t, degrees(p.gamma_hi), kRed, "gamma_hi"},
                      {p.t, degrees(p.gamma_ref), kGrey, "gamma*"},
                      {p.t, degrees(p.gamma_lo), kBlue, "gamma_lo"}}, 1);
@@ -261,7 +188,7 @@ void figure5(FigureCanvas& c, const Plan& p, const std::vector<IterationPoint>& 
     order += buf;
   }
   auto f = makeFigure(logy ? "log10 of the widest tube [log10 deg]" : "widest tube [deg]",
-                      order.empty() ? "tube program solve" : "solve: " + order + "  (outer.inner)");
+                      order.empty() ? "tube program solve" : "solve: " + order + "  (outer.inner)", 3);
   const double span = w.y.empty() ? 1 : *std::max_element(w.y.begin(), w.y.end()) - *std::min_element(w.y.begin(), w.y.end());
   setLines(f.get(), {withMarkers(w, 0.06 * std::max<size_t>(1, it.size()) / 4.0, 0.03 * std::max(span, 0.1))},
            std::max(0.1, 0.1 * span), 5);
@@ -282,7 +209,7 @@ void figure6(FigureCanvas& c, const std::vector<IterationPoint>& it, const std::
     std::snprintf(buf, sizeof(buf), "%s%zu=%d.%d", i ? "  " : "", i + 1, it[i].outer, it[i].inner);
     if (it.size() <= 12) ticks += buf;
   }
-  auto f = makeFigure("objective  sum_k theta_k^2 delta_k / sqrt(E_k)  [rad^2 s]", ticks.empty() ? "tube program solve" : "solve: " + ticks + "  (outer.inner)");
+  auto f = makeFigure("objective  sum_k theta_k^2 delta_k / sqrt(E_k)  [rad^2 s]", ticks.empty() ? "tube program solve" : "solve: " + ticks + "  (outer.inner)", 3);
   const double span = o.y.empty() ? 1 : *std::max_element(o.y.begin(), o.y.end()) - *std::min_element(o.y.begin(), o.y.end());
   const double mag = o.y.empty() ? 1 : std::max(std::fabs(o.y.back()), 1e-12);
   setLines(f.get(), {withMarkers(o, 0.04 * std::max<size_t>(1, it.size()) / 4.0, 0.03 * std::max(span, 0.05 * mag))},
@@ -295,16 +222,16 @@ void figure6(FigureCanvas& c, const std::vector<IterationPoint>& it, const std::
 
 void simVsPlan(FigureCanvas& c, const Plan& p, const FlightLog& l, const std::string& path) {
   Sheet sheet(c, "Simulated (MuJoCo) against planned", 2, 2);
-  auto a = makeFigure("altitude [m]", "horizontal distance x [m]");
+  auto a = makeFigure("altitude [m]", "horizontal distance x [m]", 3);
   setLines(a.get(), {{l.x, l.alt, kOrange, "simulated"}, {p.x, p.alt, kBlue, "planned"}}, 2);
   c.draw(sheet.cell(0, 0), a.get());
-  auto v = makeFigure("airspeed V [m/s]", "time t [s]");
+  auto v = makeFigure("airspeed V [m/s]", "time t [s]", 3);
   setLines(v.get(), {{l.t, l.v, kOrange, "simulated"}, {p.t, p.v, kBlue, "planned"}}, 1);
   c.draw(sheet.cell(1, 0), v.get());
-  auto w = makeFigure("tiltwing angle i_w [deg]", "time t [s]");
+  auto w = makeFigure("tiltwing angle i_w [deg]", "time t [s]", 3);
   setLines(w.get(), {{l.t, degrees(l.iw), kOrange, "simulated"}, {p.t, degrees(p.iw), kBlue, "planned"}}, 5);
   c.draw(sheet.cell(0, 1), w.get());
-  auto t = makeFigure("thrust T [N]", "time t [s]");
+  auto t = makeFigure("thrust T [N]", "time t [s]", 3);
   setLines(t.get(), {{l.t, l.thrust, kOrange, "simulated"}, {p.t, p.thrust, kBlue, "planned"}}, 100);
   c.draw(sheet.cell(1, 1), t.get());
   c.savePng(path);
