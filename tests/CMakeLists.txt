@@ -5,6 +5,11 @@ set(TILTWING_TEST_DEFS
   TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TILTWING_BINARY="$<TARGET_FILE:tiltwing>")
 
+# tests/support/cli_harness.h (running the binary, reading its files back), included by its path from
+# the source root; fuzz_regression_tests (tests/fuzz) links it too
+add_library(tiltwing_test_support INTERFACE)
+target_include_directories(tiltwing_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(app)

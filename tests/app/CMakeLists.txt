@@ -8,7 +8,8 @@ add_executable(app_tests
   plan_scenarios_test.cpp
   scenario_test.cpp
 )
-target_link_libraries(app_tests PRIVATE tiltwing_app GTest::gtest_main PkgConfig::LIBAV PNG::PNG LibXml2::LibXml2)
+target_link_libraries(app_tests PRIVATE tiltwing_app tiltwing_test_support GTest::gtest_main PkgConfig::LIBAV PNG::PNG
+  LibXml2::LibXml2)
 target_compile_definitions(app_tests PRIVATE ${TILTWING_TEST_DEFS}
   TILTWING_FAKE_OSMESA="$<TARGET_FILE:fake_osmesa_fail>")
 add_dependencies(app_tests tiltwing fake_osmesa_fail)
@@ -19,7 +20,7 @@ add_library(fake_osmesa_fail SHARED fake_osmesa_fail.cpp)
 
 # tiltwing batch and tune: sections, include, sampler, determinism, minimiser, tuning
 add_executable(batch_tests batch_test.cpp)
-target_link_libraries(batch_tests PRIVATE tiltwing_app GTest::gtest_main)
+target_link_libraries(batch_tests PRIVATE tiltwing_app tiltwing_test_support GTest::gtest_main)
 target_compile_definitions(batch_tests PRIVATE ${TILTWING_TEST_DEFS})
 add_dependencies(batch_tests tiltwing)
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)

@@ -3,7 +3,6 @@
 // sample ranges concatenated, the derivative-free minimiser on problems with known optima, and a
 // real tuning that never worsens its cost and writes a controller a scenario can include.
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,7 +10,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,11 +18,13 @@
 #include "app/batch_sampler.h"
 #include "app/derivative_free.h"
 #include "app/scenario.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
-const std::string kBinary = TILTWING_BINARY;
+using namespace test;
+
 const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
 
 // a short forward transition (120 m up to 20 m/s, planned in under a second) with a batch section
@@ -50,13 +50,6 @@ std::string errorOf(const std::string& text, const std::string& file = "batch.ya
     return e.what();
   }
   return "";
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // ---- the batch and tune sections ----
@@ -112,10 +105,7 @@ TEST(BatchSection, BadSettingsNameTheKey) {
 
 class Include : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = ::testing::TempDir() + "include_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "'").c_str());
-  }
+  void SetUp() override { dir_ = freshDir(testScratchPath("include_")); }
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ + "/" + name) << text;
     return dir_ + "/" + name;
@@ -276,26 +266,16 @@ TEST(DerivativeFree, NeverReturnsWorseThanTheStart) {
 
 // ---- the commands ----
 
-struct CliRun {
-  int code;
-  std::string err;
-};
-
 class BatchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // per process: ctest -j runs each case in its own process, and they would clear each other's folder
-    dir_ = ::testing::TempDir() + "batch_cli_" + std::to_string(::getpid());
-    std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "'").c_str());
+    dir_ = freshDir(::testing::TempDir() + "batch_cli_" + std::to_string(::getpid()));
     std::ofstream(dir_ + "/short.yaml") << shortScenario(kBatch);
     // plan once: every batch below flies this plan
     ASSERT_EQ(run("plan " + dir_ + "/short.yaml --out " + dir_ + "/plan").code, 0);
   }
-  static CliRun run(const std::string& args) {
-    const std::string log = dir_ + "/stderr.txt";
-    const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + log).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(log)};
-  }
+  static CliResult run(const std::string& args) { return runTiltwing(args, dir_ + "/stderr.txt"); }
   static std::string batch(const std::string& out, const std::string& options) {
     return "batch " + dir_ + "/short.yaml --plan " + dir_ + "/plan/plan.csv --out " + dir_ + "/" + out + " " + options;
   }
@@ -305,35 +285,35 @@ std::string BatchCli::dir_;
 
 TEST_F(BatchCli, SameSeedSameCsvWhateverTheThreadCount) {
   ASSERT_EQ(run(batch("t1", "--samples 6 --seed 3 --threads 1 --no-figures")).code, 0);
-  const CliRun two = run(batch("t2", "--samples 6 --seed 3 --threads 2 --no-figures"));
+  const CliResult two = run(batch("t2", "--samples 6 --seed 3 --threads 2 --no-figures"));
   ASSERT_EQ(two.code, 0) << two.err;
-  const std::string a = readFile(dir_ + "/t1/batch.csv"), b = readFile(dir_ + "/t2/batch.csv");
+  const std::string a = slurp(dir_ + "/t1/batch.csv"), b = slurp(dir_ + "/t2/batch.csv");
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 6 * 2);
   EXPECT_EQ(a, b);
   EXPECT_NE(two.err.find("[batch] flying"), std::string::npos);  // the progress bar
   // another seed, other samples
   ASSERT_EQ(run(batch("t3", "--samples 6 --seed 4 --threads 2 --no-figures")).code, 0);
-  EXPECT_NE(readFile(dir_ + "/t3/batch.csv"), a);
+  EXPECT_NE(slurp(dir_ + "/t3/batch.csv"), a);
 }
 
 TEST_F(BatchCli, SampleRangesConcatenateIntoTheWholeBatch) {
   ASSERT_EQ(run(batch("all", "--samples 5 --no-figures --controllers tvlqr")).code, 0);
   ASSERT_EQ(run(batch("part0", "--samples 2 --no-figures --controllers tvlqr")).code, 0);
   ASSERT_EQ(run(batch("part1", "--samples 3 --first-sample 2 --no-figures --controllers tvlqr")).code, 0);
-  const std::string p0 = readFile(dir_ + "/part0/batch.csv"), p1 = readFile(dir_ + "/part1/batch.csv");
-  EXPECT_EQ(p0 + p1.substr(p1.find('\n') + 1), readFile(dir_ + "/all/batch.csv"));
+  const std::string p0 = slurp(dir_ + "/part0/batch.csv"), p1 = slurp(dir_ + "/part1/batch.csv");
+  EXPECT_EQ(p0 + p1.substr(p1.find('\n') + 1), slurp(dir_ + "/all/batch.csv"));
   // the campaign's merge script (docs/evaluation.md) agrees, and catches a job run with another seed
   const std::string script = std::string(TILTWING_SOURCE_DIR) + "/scripts/merge_batch.py";
   const std::string parts = " " + dir_ + "/part1/batch.csv " + dir_ + "/part0/batch.csv";
   EXPECT_EQ(std::system(("python3 " + script + " " + dir_ + "/merged.csv" + parts + " --seed 1 >/dev/null").c_str()), 0);
-  EXPECT_EQ(readFile(dir_ + "/merged.csv"), readFile(dir_ + "/all/batch.csv"));
+  EXPECT_EQ(slurp(dir_ + "/merged.csv"), slurp(dir_ + "/all/batch.csv"));
   EXPECT_NE(std::system(("python3 " + script + " " + dir_ + "/merged.csv" + parts + " --seed 2 2>/dev/null").c_str()), 0);
 }
 
 TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
-  const CliRun r = run(batch("full", "--samples 4 --threads 2"));
+  const CliResult r = run(batch("full", "--samples 4 --threads 2"));
   ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json s = nlohmann::json::parse(readFile(dir_ + "/full/summary.json"));
+  const nlohmann::json s = nlohmann::json::parse(slurp(dir_ + "/full/summary.json"));
   const nlohmann::json& b = s.at("batch");
   EXPECT_EQ(b.at("samples"), 4);
   EXPECT_EQ(b.at("failure_criteria").at("source"), "default thresholds");
@@ -356,12 +336,12 @@ TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
     struct stat st;
     EXPECT_EQ(::stat((dir_ + "/full/figures/" + f + ".png").c_str(), &st), 0) << f;
   }
-  EXPECT_NE(readFile(dir_ + "/full/comparison.md").find("| failure rate"), std::string::npos);
+  EXPECT_NE(slurp(dir_ + "/full/comparison.md").find("| failure rate"), std::string::npos);
 }
 
 TEST_F(BatchCli, BadInputExitsTwoNamingTheKey) {
   std::ofstream(dir_ + "/bad.yaml") << shortScenario("batch:\n  perturb: {thrust_limit: {uniform_pct: 120}}\n");
-  CliRun r = run("batch " + dir_ + "/bad.yaml --samples 2 --out " + dir_ + "/bad");
+  CliResult r = run("batch " + dir_ + "/bad.yaml --samples 2 --out " + dir_ + "/bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("batch.perturb.thrust_limit.uniform_pct"), std::string::npos) << r.err;
   std::ofstream(dir_ + "/none.yaml") << shortScenario("");
@@ -378,10 +358,10 @@ TEST_F(BatchCli, BadInputExitsTwoNamingTheKey) {
 
 TEST_F(BatchCli, TuningNeverWorsensTheCostAndItsYamlIsIncluded) {
   const std::string yaml = dir_ + "/tuned.yaml";
-  const CliRun r = run("tune " + dir_ + "/short.yaml --plan " + dir_ + "/plan/plan.csv --samples 2 --max-evals 6 "
-                       "--validation-samples 0 --out " + yaml);
+  const CliResult r = run("tune " + dir_ + "/short.yaml --plan " + dir_ + "/plan/plan.csv --samples 2 --max-evals 6 "
+                          "--validation-samples 0 --out " + yaml);
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string text = readFile(yaml);
+  const std::string text = slurp(yaml);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(text, m, std::regex("tuned on: before ([0-9.e+-]+), after ([0-9.e+-]+)"))) << text;
   const double before = std::stod(m[1]), after = std::stod(m[2]);

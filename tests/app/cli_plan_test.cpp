@@ -1,49 +1,25 @@
 // `tiltwing plan` end to end: exit codes and messages for bad input (2) and failed planning (3), no
 // output left behind on failure, and complete plan.csv + summary.json on success.
-#include <sys/stat.h>
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "planner/plan_csv.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
-const std::string kBinary = TILTWING_BINARY;
+using namespace test;
+
 const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
-
-struct CliRun {
-  int code;
-  std::string err;
-};
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return ::stat(p.c_str(), &st) == 0;
-}
 
 class CliPlan : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = ::testing::TempDir() + "cli_plan_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "'").c_str());
-  }
-  CliRun run(const std::string& args) {
-    const std::string log = dir_ + "/stderr.txt";
-    const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + log).c_str());
-    std::ifstream in(log);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-  }
+  void SetUp() override { dir_ = freshDir(testScratchPath("cli_plan_")); }
+  CliResult run(const std::string& args) { return runTiltwing(args, dir_ + "/stderr.txt"); }
   // a short forward scenario (120 m at up to 20 m/s keeps the run short), with the body editable
   std::string scenario(const std::string& boundary = "  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n",
                        const std::string& extra = "", const std::string& path = "  type: level\n  length_m: 120\n",
@@ -54,14 +30,14 @@ class CliPlan : public ::testing::Test {
     return file;
   }
   void expectNoOutput() {
-    EXPECT_FALSE(exists(dir_ + "/out/plan.csv"));
-    EXPECT_FALSE(exists(dir_ + "/out/summary.json"));
+    EXPECT_FALSE(fileExists(dir_ + "/out/plan.csv"));
+    EXPECT_FALSE(fileExists(dir_ + "/out/summary.json"));
   }
   std::string dir_;
 };
 
 TEST_F(CliPlan, WritesPlanAndSummaryOnSuccess) {
-  const CliRun r = run("plan " + scenario() + " --out " + dir_ + "/out");
+  const CliResult r = run("plan " + scenario() + " --out " + dir_ + "/out");
   ASSERT_EQ(r.code, 0) << r.err;
   // one progress line per stage and per P2 iteration
   EXPECT_NE(r.err.find("P1 ("), std::string::npos) << r.err;
@@ -85,39 +61,41 @@ TEST_F(CliPlan, WritesPlanAndSummaryOnSuccess) {
   for (const char* key : {"outer", "inner", "objective", "tube_width_max_deg", "time_s"}) {
     EXPECT_TRUE(p.at("iterations")[0].contains(key)) << key;
   }
-  EXPECT_FALSE(exists(dir_ + "/out/plan.csv.tmp." + std::to_string(0)));
+  EXPECT_FALSE(fileExists(dir_ + "/out/plan.csv.tmp." + std::to_string(0)));
 }
 
 TEST_F(CliPlan, UnknownKeyIsBadInput) {
-  const CliRun r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n  Vfinal: 3\n") + " --out " +
-                       dir_ + "/out");
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n  Vfinal: 3\n") + " --out " +
+                          dir_ + "/out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenario.yaml:12: unknown key 'boundary.Vfinal'"), std::string::npos) << r.err;
   expectNoOutput();
 }
 
 TEST_F(CliPlan, WrongTypeIsBadInput) {
-  const CliRun r = run("plan " + scenario("  V0_mps: slow\n  Vf_mps: 20\n  iw0_deg: 75\n") + " --out " + dir_ + "/out");
+  const CliResult r =
+      run("plan " + scenario("  V0_mps: slow\n  Vf_mps: 20\n  iw0_deg: 75\n") + " --out " + dir_ + "/out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("boundary.V0_mps': expected a number, got 'slow'"), std::string::npos) << r.err;
   expectNoOutput();
 }
 
 TEST_F(CliPlan, OutOfRangeIsBadInput) {
-  const CliRun r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "dc:\n  degree: 13\n") +
-                       " --out " + dir_ + "/out");
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "dc:\n  degree: 13\n") +
+                          " --out " + dir_ + "/out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("dc.degree"), std::string::npos) << r.err;
   // a speed above the aircraft's V_bar (40 m/s, from the model) is bad input too
-  const CliRun r2 = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 45\n  iw0_deg: 75\n") + " --out " + dir_ + "/out");
+  const CliResult r2 =
+      run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 45\n  iw0_deg: 75\n") + " --out " + dir_ + "/out");
   EXPECT_EQ(r2.code, 2);
   EXPECT_NE(r2.err.find("V_bar = 40"), std::string::npos) << r2.err;
   expectNoOutput();
 }
 
 TEST_F(CliPlan, MissingModelIsBadInput) {
-  const CliRun r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "", "  type: level\n  length_m: 120\n",
-                                          dir_ + "/nomodel.xml") + " --out " + dir_ + "/out");
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "", "  type: level\n  length_m: 120\n",
+                                             dir_ + "/nomodel.xml") + " --out " + dir_ + "/out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nomodel.xml"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("'aircraft'"), std::string::npos) << r.err;
@@ -133,8 +111,8 @@ TEST_F(CliPlan, UsageErrorsAreBadInput) {
 
 TEST_F(CliPlan, PathTooShortIsAPlanningFailureNamingTheLimit) {
   // 0.5 -> 20 m/s at 0.3 g needs 68 m
-  const CliRun r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "", "  type: level\n  length_m: 50\n") +
-                       " --out " + dir_ + "/out");
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "", "  type: level\n  length_m: 50\n") +
+                          " --out " + dir_ + "/out");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("planning failed (infeasible)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("too short"), std::string::npos) << r.err;
@@ -143,10 +121,10 @@ TEST_F(CliPlan, PathTooShortIsAPlanningFailureNamingTheLimit) {
 
 TEST_F(CliPlan, LevelBackwardTransitionIsInfeasibleWithADiagnosis) {
   // NOTES.md: on a level path with |alpha_e| <= 15 deg the wing cannot carry the weight below ~20 m/s
-  const CliRun r = run("plan " + scenario("  V0_mps: 40\n  Vf_mps: 0.1\n  iw0_deg: 0\n",
-                                          "p1:\n  V_min_mps: 0.1\n  drag_device: 5\n  fix_initial_trim: false\n",
-                                          "  type: level\n  length_m: 500\n") +
-                       " --out " + dir_ + "/out");
+  const CliResult r = run("plan " + scenario("  V0_mps: 40\n  Vf_mps: 0.1\n  iw0_deg: 0\n",
+                                             "p1:\n  V_min_mps: 0.1\n  drag_device: 5\n  fix_initial_trim: false\n",
+                                             "  type: level\n  length_m: 500\n") +
+                          " --out " + dir_ + "/out");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("step k = "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("alpha_e"), std::string::npos) << r.err;

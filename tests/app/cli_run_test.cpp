@@ -11,12 +11,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,45 +32,17 @@ extern "C" {
 
 #include "planner/plan_csv.h"
 #include "sim/sim_log.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace test;
 
 const std::string kBinary = TILTWING_BINARY;
 const std::string kSource = TILTWING_SOURCE_DIR;
 const std::string kModel = kSource + "/models/vahana.xml";
-
-struct Result {
-  int code;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// every regular file under `dir`, as paths relative to it
-std::set<std::string> filesUnder(const std::string& dir) {
-  std::set<std::string> out;
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out.insert(fs::relative(e.path(), dir).string());
-  }
-  return out;
-}
-
-bool anyTemporary(const std::set<std::string>& files) {
-  for (const std::string& f : files) {
-    if (f.find(".tmp.") != std::string::npos || f.find(".pending") != std::string::npos) return true;
-  }
-  return false;
-}
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
@@ -167,17 +137,12 @@ Junit readJunit(const std::string& path) {
 class CliRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = ::testing::TempDir() + "cli_run_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = freshDir(testScratchPath("cli_run_"));
     out_ = dir_ + "/out";
   }
   // runs the binary through the shell; `prefix` goes before it (environment, ulimit)
-  Result run(const std::string& args, const std::string& prefix = "") {
-    const std::string log = dir_ + "/stderr.txt";
-    const std::string cmd = prefix + "'" + kBinary + "' " + args + " >/dev/null 2>'" + log + "'";
-    const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+  CliResult run(const std::string& args, const std::string& prefix = "") {
+    return runTiltwing(args, dir_ + "/stderr.txt", prefix);
   }
   // a short forward transition (120 m to 20 m/s: ~9 s of flight) with a small video
   std::string scenario(const std::string& extra = "", const std::string& length = "120") {
@@ -192,7 +157,7 @@ class CliRun : public ::testing::Test {
 };
 
 TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
-  const Result r = run("run " + kSource + "/scenarios/forward_ci.yaml --out " + out_ + " --junit " + out_ + "/junit.xml");
+  const CliResult r = run("run " + kSource + "/scenarios/forward_ci.yaml --out " + out_ + " --junit " + out_ + "/junit.xml");
   ASSERT_EQ(r.code, 0) << r.err;
   // one line per stage with its time, and the render's progress bar
   for (const char* s : {"[run] plan ", "[run] sim ", "[run] video ", "[run] figures ", "render ", "% 80/80",
@@ -276,7 +241,7 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
 
 TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   const std::string junit = dir_ + "/reports/junit.xml";  // the folder does not exist yet
-  const Result r = run("run " + kSource + "/scenarios/ci_failing.yaml --out " + out_ + " --junit " + junit);
+  const CliResult r = run("run " + kSource + "/scenarios/ci_failing.yaml --out " + out_ + " --junit " + junit);
   ASSERT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("FAIL   tracking.max_alt_dev_m <= 5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("PASS   planner.duration_s <= 30"), std::string::npos) << r.err;
@@ -310,7 +275,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
 }
 
 TEST_F(CliRun, BadRenderSettingsAreExitTwoNamingTheKey) {
-  Result r = run("run " + scenario("  camera: drone\n") + " --out " + out_);
+  CliResult r = run("run " + scenario("  camera: drone\n") + " --out " + out_);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("scenario.yaml:17: key 'render.camera': unknown camera 'drone'"), std::string::npos) << r.err;
   r = run("run " + scenario("  crf: 60\n") + " --out " + out_);
@@ -336,8 +301,8 @@ TEST_F(CliRun, BadRenderSettingsAreExitTwoNamingTheKey) {
 }
 
 TEST_F(CliRun, UnknownCheckMetricIsExitTwoBeforePlanning) {
-  const Result r = run("run " + scenario("checks:\n  - max_alt_dev_m <= 5\n  - max_alpha_e <= 15\n") + " --out " +
-                       out_ + " --junit " + dir_ + "/junit.xml");
+  const CliResult r = run("run " + scenario("checks:\n  - max_alt_dev_m <= 5\n  - max_alpha_e <= 15\n") + " --out " +
+                          out_ + " --junit " + dir_ + "/junit.xml");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("scenario.yaml:19: key 'checks[1]': check 'max_alpha_e <= 15': unknown metric 'max_alpha_e'"),
             std::string::npos) << r.err;
@@ -349,7 +314,7 @@ TEST_F(CliRun, UnknownCheckMetricIsExitTwoBeforePlanning) {
 
 TEST_F(CliRun, UnwritableOutputFolderIsExitFiveWithNothingWritten) {
   std::ofstream(dir_ + "/blocker") << "a file where the output folder should go\n";
-  Result r = run("run " + scenario() + " --out " + dir_ + "/blocker/out");
+  CliResult r = run("run " + scenario() + " --out " + dir_ + "/blocker/out");
   EXPECT_EQ(r.code, 5) << r.err;
   EXPECT_NE(r.err.find("blocker/out: cannot create output folder"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("[plan]"), std::string::npos) << "refused before planning";
@@ -371,8 +336,8 @@ TEST_F(CliRun, UnwritableOutputFolderIsExitFiveWithNothingWritten) {
 TEST_F(CliRun, FullDiskDuringTheVideoKeepsOnlyCompleteFiles) {
   // a file size limit stands in for a full disk: with SIGXFSZ ignored, writes beyond it fail (EFBIG).
   // 400 KiB holds plan.csv (~52 KB) and sim.csv (~210 KB) but not the lossless video (~930 KB).
-  const Result r = run("run " + scenario() + " --out " + out_ + " --crf 0 --no-figures",
-                       "trap '' XFSZ; ulimit -f 400; exec ");
+  const CliResult r = run("run " + scenario() + " --out " + out_ + " --crf 0 --no-figures",
+                          "trap '' XFSZ; ulimit -f 400; exec ");
   ASSERT_EQ(r.code, 5) << r.err;
   EXPECT_NE(r.err.find("transition.mp4"), std::string::npos) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
@@ -389,8 +354,8 @@ TEST_F(CliRun, FullDiskDuringTheVideoKeepsOnlyCompleteFiles) {
 
 TEST_F(CliRun, PlanningFailureIsExitThreeAndTheSummarySaysSo) {
   // 0.5 -> 20 m/s at 0.3 g needs 68 m: a 50 m path cannot be planned
-  const Result r = run("run " + scenario("checks:\n  - max_alt_dev_m <= 5\n", "50") + " --out " + out_ +
-                       " --junit " + out_ + "/junit.xml");
+  const CliResult r = run("run " + scenario("checks:\n  - max_alt_dev_m <= 5\n", "50") + " --out " + out_ +
+                          " --junit " + out_ + "/junit.xml");
   ASSERT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"summary.json", "junit.xml"}));
   const nlohmann::json j = readJson(out_ + "/summary.json");
@@ -411,7 +376,7 @@ TEST_F(CliRun, SimulationFailureIsExitFourAndLeavesNoFileOfAnEarlierRun) {
     std::ofstream(out_ + "/" + f) << "stale\n";
   }
   std::ofstream(out_ + "/notes.txt") << "not ours\n";
-  const Result r = run("run " + scenario("sim:\n  max_deviation_m: 1\n") + " --out " + out_);
+  const CliResult r = run("run " + scenario("sim:\n  max_deviation_m: 1\n") + " --out " + out_);
   ASSERT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("simulation failed (diverged)"), std::string::npos) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "summary.json", "notes.txt"}));
@@ -424,7 +389,7 @@ TEST_F(CliRun, SimulationFailureIsExitFourAndLeavesNoFileOfAnEarlierRun) {
 }
 
 TEST_F(CliRun, GlContextFailureIsExitFiveNamingOsmesa) {
-  const Result r = run("run " + scenario() + " --out " + out_, "LD_PRELOAD='" + std::string(TILTWING_FAKE_OSMESA) + "' ");
+  const CliResult r = run("run " + scenario() + " --out " + out_, "LD_PRELOAD='" + std::string(TILTWING_FAKE_OSMESA) + "' ");
   ASSERT_EQ(r.code, 5) << r.err;
   EXPECT_NE(r.err.find("error: OSMesa: OSMesaCreateContextExt failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--no-video --no-figures skips them"), std::string::npos) << r.err;
@@ -488,7 +453,7 @@ TEST_F(CliRun, KilledRunLeavesAnIncompleteSummaryAndTheNextRunClearsItsTemporary
   EXPECT_EQ(j.at("run").at("current_stage"), "video");
   EXPECT_TRUE(j.at("run").at("exit_code").is_null());
   // the next run into the folder removes it with the previous run's files
-  const Result r = run("run " + scenario() + " --out " + out_ + " --no-video --no-figures");
+  const CliResult r = run("run " + scenario() + " --out " + out_ + " --no-video --no-figures");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
 }

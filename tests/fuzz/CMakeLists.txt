@@ -9,7 +9,7 @@ target_compile_definitions(tiltwing_fuzz_inputs PRIVATE TILTWING_SOURCE_DIR="${P
 if(TILTWING_BUILD_TESTS)
   include(GoogleTest)
   add_executable(fuzz_regression_tests fuzz_regression_test.cpp)
-  target_link_libraries(fuzz_regression_tests PRIVATE tiltwing_fuzz_inputs GTest::gtest_main)
+  target_link_libraries(fuzz_regression_tests PRIVATE tiltwing_fuzz_inputs tiltwing_test_support GTest::gtest_main)
   target_compile_definitions(fuzz_regression_tests PRIVATE
     TILTWING_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(fuzz_regression_tests DISCOVERY_TIMEOUT 60)

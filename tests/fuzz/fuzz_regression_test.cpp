@@ -2,8 +2,6 @@
 // through the same readers the fuzzers call: each must be accepted or refused as bad input.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,21 +10,16 @@
 #include "app/scenario.h"
 #include "planner/plan_csv.h"
 #include "tests/fuzz/fuzz_inputs.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
 namespace fs = std::filesystem;
+using test::slurp;
 
 const std::string kFuzzDir = TILTWING_FUZZ_DIR;
 const std::string kSource = TILTWING_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<fs::path> filesIn(const fs::path& dir, const std::string& ext = "") {
   std::vector<fs::path> out;

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -18,10 +17,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/cli_harness.h"
+
 namespace tiltwing {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace test;
 
 const std::string kBinary = TILTWING_BINARY;
 const std::string kSource = TILTWING_SOURCE_DIR;
@@ -34,36 +36,6 @@ const std::string kBatch =
     "  gust: {amplitude_mps: {uniform: [1, 4]}, start_m: {uniform: [10, 60]}, direction_deg: {choice: [-90, 90]}}\n"
     "  turbulence: {w20_mps: {uniform: [0, 7.7]}}\n"
     "  perturb: {mass: {uniform_pct: 10}, lift: {uniform_pct: 10}, drag: {uniform_pct: 10}}\n";
-
-struct Result {
-  int code;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// every regular file under `dir`, relative to it
-std::set<std::string> filesUnder(const std::string& dir) {
-  std::set<std::string> out;
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) out.insert(fs::relative(e.path(), dir).string());
-  }
-  return out;
-}
-
-bool anyTemporary(const std::set<std::string>& files) {
-  for (const std::string& f : files) {
-    if (f.find(".tmp.") != std::string::npos || f.find(".pending") != std::string::npos) return true;
-  }
-  return false;
-}
 
 // a copy of the real model with one textual substitution
 std::string modelWith(const std::string& dir, const std::string& name, const std::string& from, const std::string& to) {
@@ -86,21 +58,17 @@ bool mountTmpfs(const std::string& dir, long kib, bool read_only = false) {
 class Hardening : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = ::testing::TempDir() + "hardening_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = testScratchPath("hardening_");
     ::umount2((dir_ + "/mnt").c_str(), MNT_DETACH);  // a previous crashed run's mount
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    freshDir(dir_);
     out_ = dir_ + "/out";
   }
   void TearDown() override {
     if (mounted_) ::umount2((dir_ + "/mnt").c_str(), MNT_DETACH);
   }
   // runs the binary through bash; `prefix` goes before it (e.g. "ulimit -f 100; exec ")
-  Result run(const std::string& args, const std::string& prefix = "") {
-    const std::string log = dir_ + "/stderr.txt";
-    const std::string cmd = prefix + "'" + kBinary + "' " + args + " >/dev/null 2>'" + log + "'";
-    const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(log)};
+  CliResult run(const std::string& args, const std::string& prefix = "") {
+    return runTiltwing(args, dir_ + "/stderr.txt", prefix);
   }
   // the short forward transition (120 m, 0.5 -> 20 m/s; ~2 s to plan), with its sections editable
   static std::string writeScenario(const std::string& file, const std::string& boundary = "",
@@ -121,7 +89,7 @@ class Hardening : public ::testing::Test {
     const std::string dir = dir_ + "/planned";
     if (!fs::exists(dir + "/plan.csv")) {
       const std::string sc = writeScenario(dir_ + "/planned.yaml");
-      const Result r = run("plan '" + sc + "' --out '" + dir + "'");
+      const CliResult r = run("plan '" + sc + "' --out '" + dir + "'");
       EXPECT_EQ(r.code, 0) << "planning the short scenario failed: " << r.err;
     }
     return dir + "/plan.csv";
@@ -177,7 +145,7 @@ TEST_F(Hardening, NonFiniteScenarioValuesAreBadInput) {
       {"", "sim:\n  extra_time_s: 1e999\n", "", "sim.extra_time_s': the number '1e999' is out of the range"},
   };
   for (const Case& c : cases) {
-    const Result r = run("plan '" + scenario(c.boundary, c.extra, c.path) + "' --out '" + out_ + "'");
+    const CliResult r = run("plan '" + scenario(c.boundary, c.extra, c.path) + "' --out '" + out_ + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_HAS(r.err, c.key);
     EXPECT_FALSE(fs::exists(out_));
@@ -187,7 +155,7 @@ TEST_F(Hardening, NonFiniteScenarioValuesAreBadInput) {
 TEST_F(Hardening, NonFinitePlanCellsAreBadInput) {
   const std::string sc = scenario();
   for (const char* value : {"nan", "inf", "-inf", "1e999"}) {
-    const Result r = run("sim '" + sc + "' --plan '" + planWithCell(5, "V_mps", value) + "' --out '" + out_ + "'");
+    const CliResult r = run("sim '" + sc + "' --plan '" + planWithCell(5, "V_mps", value) + "' --out '" + out_ + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_HAS(r.err, "edited.csv:6: column 'V_mps' is not finite");
   }
@@ -208,7 +176,7 @@ TEST_F(Hardening, NonFiniteModelNumbersAreBadInput) {
   };
   for (const Case& c : cases) {
     const std::string model = modelWith(dir_, "model.xml", c.from, c.to);
-    const Result r = run("plan '" + scenario("", "", "", model) + "' --out '" + out_ + "'");
+    const CliResult r = run("plan '" + scenario("", "", "", model) + "' --out '" + out_ + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_HAS(r.err, "model.xml: the model holds a NaN or an infinity in " + std::string(c.field));
     EXPECT_FALSE(fs::exists(out_));
@@ -218,13 +186,14 @@ TEST_F(Hardening, NonFiniteModelNumbersAreBadInput) {
 // ---- geometry and boundary conditions ----
 
 TEST_F(Hardening, PathThatDoublesBackIsBadInput) {
-  const Result r =
+  const CliResult r =
       run("plan '" + scenario("", "", "  type: polyline\n  waypoints: [[0, 0], [80, 5], [60, 10], [120, 10]]\n") +
           "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "key 'path.waypoints': waypoint 2 doubles back: x must increase strictly");
   // and one too long for the path's tables (1000 km once took 2.4 GB before any check)
-  const Result l = run("plan '" + scenario("", "", "  type: level\n  length_m: 1000000\n") + "' --out '" + out_ + "'");
+  const CliResult l =
+      run("plan '" + scenario("", "", "  type: level\n  length_m: 1000000\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(l.code, 2) << l.err;
   EXPECT_HAS(l.err, "key 'path': path: it extends 1e+06 m horizontally; at most 20000 m (20 km) are supported");
   EXPECT_FALSE(fs::exists(out_));
@@ -244,7 +213,7 @@ TEST_F(Hardening, SpeedsOutsideTheLimitsAreBadInput) {
       {"  V0_mps: -1\n  Vf_mps: 20\n  iw0_deg: 75\n", "", "key 'boundary.V0_mps': value -1 is outside [0, 1000]"},
   };
   for (const Case& c : cases) {
-    const Result r = run("plan '" + scenario(c.boundary, c.extra) + "' --out '" + out_ + "'");
+    const CliResult r = run("plan '" + scenario(c.boundary, c.extra) + "' --out '" + out_ + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_HAS(r.err, c.message);
     EXPECT_FALSE(fs::exists(out_));
@@ -252,7 +221,7 @@ TEST_F(Hardening, SpeedsOutsideTheLimitsAreBadInput) {
 }
 
 TEST_F(Hardening, MeshStepCountsAtTheExtremesAreBadInput) {
-  Result r = run("plan '" + scenario("", "", "", kModel, "  steps: 0\n") + "' --out '" + out_ + "'");
+  CliResult r = run("plan '" + scenario("", "", "", kModel, "  steps: 0\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "key 'mesh.steps': value 0 is outside [2, 2000000]");
   r = run("plan '" + scenario("", "", "", kModel, "  steps: 10000000\n") + "' --out '" + out_ + "'");
@@ -290,18 +259,18 @@ TEST_F(Hardening, ModelsThatFailToLoadOrLackElementsAreBadInput) {
   };
   for (const Case& c : cases) {
     const std::string model = modelWith(dir_, "model.xml", c.from, c.to);
-    const Result r = run("plan '" + scenario("", "", "", model) + "' --out '" + out_ + "'");
+    const CliResult r = run("plan '" + scenario("", "", "", model) + "' --out '" + out_ + "'");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_HAS(r.err, c.message);
     EXPECT_FALSE(fs::exists(out_));
   }
   // a device instead of a file would never finish loading
-  const Result r = run("plan '" + scenario("", "", "", "/dev/zero") + "' --out '" + out_ + "'");
+  const CliResult r = run("plan '" + scenario("", "", "", "/dev/zero") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "model file '/dev/zero' is not a regular file");
   // the simulator needs the actuators and sites the planner does not
   const std::string no_site = modelWith(dir_, "model.xml", "<site name=\"aero_centre\"", "<site name=\"aero\"");
-  const Result s = run("sim '" + scenario("", "", "", no_site) + "' --plan '" + plan() + "' --out '" + out_ + "'");
+  const CliResult s = run("sim '" + scenario("", "", "", no_site) + "' --plan '" + plan() + "' --out '" + out_ + "'");
   EXPECT_EQ(s.code, 2) << s.err;
   EXPECT_HAS(s.err, "missing site 'aero_centre'");
   EXPECT_FALSE(fs::exists(out_ + "/sim.csv"));
@@ -310,7 +279,7 @@ TEST_F(Hardening, ModelsThatFailToLoadOrLackElementsAreBadInput) {
 // ---- the solvers ----
 
 TEST_F(Hardening, IpoptIterationLimitIsAPlanningFailure) {
-  Result r = run("plan '" + scenario("", "tube:\n  max_iter: 1\n") + "' --out '" + out_ + "'");
+  CliResult r = run("plan '" + scenario("", "tube:\n  max_iter: 1\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_HAS(r.err, "planning failed (iteration_limit)");
   EXPECT_HAS(r.err, "P2 tube program iteration_limit after 1 IPOPT iterations");
@@ -324,7 +293,7 @@ TEST_F(Hardening, IpoptIterationLimitIsAPlanningFailure) {
 
 TEST_F(Hardening, InfeasiblePlanningIsAPlanningFailure) {
   // 0.5 -> 20 m/s at 0.3 g needs 68 m
-  const Result r = run("plan '" + scenario("", "", "  type: level\n  length_m: 50\n") + "' --out '" + out_ + "'");
+  const CliResult r = run("plan '" + scenario("", "", "  type: level\n  length_m: 50\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_HAS(r.err, "planning failed (infeasible)");
   EXPECT_FALSE(fs::exists(out_));
@@ -339,8 +308,8 @@ TEST_F(Hardening, DivergingSimulationsAreSimulationFailures) {
   xml.replace(xml.find("mass=\"200\" diaginertia=\"600 1100 1500\""), 38,
               "mass=\"1e-6\" diaginertia=\"1e-6 1e-6 1e-6\"");
   std::ofstream(light) << xml;
-  Result r = run("sim '" + scenario("", "", "", light) + "' --plan '" + plan() + "' --out '" + out_ +
-                 "' --controller open_loop");
+  CliResult r = run("sim '" + scenario("", "", "", light) + "' --plan '" + plan() + "' --out '" + out_ +
+                    "' --controller open_loop");
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_HAS(r.err, "simulation failed (mujoco_warning): MuJoCo warning at t = ");
   EXPECT_HAS(r.err, "Nan, Inf or huge value in QPOS");
@@ -359,7 +328,7 @@ TEST_F(Hardening, DivergingSimulationsAreSimulationFailures) {
 
 TEST_F(Hardening, PlansFarOutsideTheAircraftsLimitsOrTooLongAreBadInput) {
   const std::string sc = scenario();
-  Result r = run("sim '" + sc + "' --plan '" + planWithCell(100, "T_N", "1e300") + "' --out '" + out_ + "'");
+  CliResult r = run("sim '" + sc + "' --plan '" + planWithCell(100, "T_N", "1e300") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "edited.csv:101: column 'T_N' = 1e+300 is far outside the aircraft's thrust range");
   // the last row a trillion seconds later once ended in std::bad_alloc (exit 10)
@@ -385,7 +354,7 @@ TEST_F(Hardening, PlansFarOutsideTheAircraftsLimitsOrTooLongAreBadInput) {
 
 TEST_F(Hardening, UnwritableOutputFolderIsAnOutputFailure) {
   std::ofstream(dir_ + "/blocker") << "a file where a folder should be\n";
-  Result r = run("plan '" + scenario() + "' --out '" + dir_ + "/blocker/out'");
+  CliResult r = run("plan '" + scenario() + "' --out '" + dir_ + "/blocker/out'");
   EXPECT_EQ(r.code, 5) << r.err;
   EXPECT_HAS(r.err, "blocker/out: cannot create output folder: Not a directory");
   r = run("sim '" + scenario() + "' --plan '" + plan() + "' --out '" + dir_ + "/blocker/out'");
@@ -404,7 +373,7 @@ TEST_F(Hardening, FullDiskWhileWritingThePlanLeavesNothing) {
   // 48 KiB: plan.csv (52 KB) does not fit
   mounted_ = mountTmpfs(dir_ + "/mnt", 48);
   if (!mounted_) GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
-  const Result r = run("plan '" + scenario() + "' --out '" + dir_ + "/mnt'");
+  const CliResult r = run("plan '" + scenario() + "' --out '" + dir_ + "/mnt'");
   EXPECT_EQ(r.code, 5) << r.err;
   EXPECT_HAS(r.err, "mnt/plan.csv: write failed (disk full or I/O error)");
   EXPECT_TRUE(filesUnder(dir_ + "/mnt").empty());
@@ -416,7 +385,7 @@ TEST_F(Hardening, FullDiskDuringTheVideoKeepsOnlyCompleteFiles) {
   mounted_ = mountTmpfs(dir_ + "/mnt", 420);
   if (!mounted_) GTEST_SKIP() << "cannot mount a tmpfs here (not root?): cli_run_test's file-size limit covers it";
   const std::string sc = scenario("", "render:\n  width: 320\n  height: 180\n  fps: 10\n");
-  const Result r = run("run '" + sc + "' --out '" + dir_ + "/mnt' --crf 0 --no-figures");
+  const CliResult r = run("run '" + sc + "' --out '" + dir_ + "/mnt' --crf 0 --no-figures");
   ASSERT_EQ(r.code, 5) << r.err;
   EXPECT_HAS(r.err, "transition.mp4");
   EXPECT_HAS(r.err, "(disk full)");
@@ -428,8 +397,8 @@ TEST_F(Hardening, FullDiskDuringTheVideoKeepsOnlyCompleteFiles) {
 // ---- SIGINT ----
 
 // starts the binary, sends SIGINT once `ready` appears on its stderr (or after `delay`), waits
-Result interrupt(const std::string& args, const std::string& log, const std::string& ready,
-                 std::chrono::milliseconds delay) {
+CliResult interrupt(const std::string& args, const std::string& log, const std::string& ready,
+                    std::chrono::milliseconds delay) {
   const std::string cmd = "exec '" + kBinary + "' " + args + " >/dev/null 2>'" + log + "'";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -449,8 +418,8 @@ Result interrupt(const std::string& args, const std::string& log, const std::str
 
 TEST_F(Hardening, SigintStopsPlanningWith130AndNoFile) {
   // paper_backward plans for several seconds; the signal lands in P1 or in IPOPT's P2 iterations
-  const Result r = interrupt("plan '" + kSource + "/scenarios/paper_backward.yaml' --out '" + out_ + "'",
-                             dir_ + "/stderr.txt", "[plan] mesh:", std::chrono::milliseconds(300));
+  const CliResult r = interrupt("plan '" + kSource + "/scenarios/paper_backward.yaml' --out '" + out_ + "'",
+                                dir_ + "/stderr.txt", "[plan] mesh:", std::chrono::milliseconds(300));
   EXPECT_EQ(r.code, 130) << r.err;
   EXPECT_HAS(r.err, "tiltwing plan: interrupted by SIGINT during the ");
   EXPECT_HAS(r.err, "complete files kept, no partial file left");
@@ -466,7 +435,7 @@ TEST_F(Hardening, SigintStopsTheSimulationWith130AndKeepsThePlansFiles) {
   // an hour of flight: the TVLQR design and the steps take far longer than the signal's delay
   const std::string sc =
       scenario("", "sim:\n  extra_time_s: 3000\n  max_deviation_m: 1.0e7\n  max_airspeed_mps: 1.0e4\n");
-  const Result r =
+  const CliResult r =
       interrupt("sim '" + sc + "' --out '" + out_ + "'", dir_ + "/stderr.txt", "", std::chrono::milliseconds(1500));
   EXPECT_EQ(r.code, 130) << r.err;
   EXPECT_HAS(r.err, "tiltwing sim: interrupted by SIGINT during the ");
@@ -476,8 +445,8 @@ TEST_F(Hardening, SigintStopsTheSimulationWith130AndKeepsThePlansFiles) {
 
 TEST_F(Hardening, SigintStopsABatchWith130AndNoFile) {
   // many samples on every core: the signal lands while they fly
-  const Result r = interrupt("batch '" + scenario("", kBatch) + "' --samples 100000 --out '" + out_ + "'",
-                             dir_ + "/stderr.txt", "[batch] flying", std::chrono::milliseconds(500));
+  const CliResult r = interrupt("batch '" + scenario("", kBatch) + "' --samples 100000 --out '" + out_ + "'",
+                                dir_ + "/stderr.txt", "[batch] flying", std::chrono::milliseconds(500));
   EXPECT_EQ(r.code, 130) << r.err;
   EXPECT_HAS(r.err, "tiltwing batch: interrupted by SIGINT during the ");
   EXPECT_TRUE(filesUnder(out_).empty());
@@ -491,9 +460,9 @@ TEST_F(Hardening, TwoRunsGiveByteIdenticalPlanAndSimCsv) {
                                   "wind:\n  - model: dryden\n    intensity: light\n    seed: 7\n"
                                   "  - model: one_minus_cosine\n    amplitude_mps: 3\n    start_m: 40\n");
   for (const char* d : {"/a", "/b"}) {
-    const Result p = run("plan '" + sc + "' --out '" + dir_ + d + "'");
+    const CliResult p = run("plan '" + sc + "' --out '" + dir_ + d + "'");
     ASSERT_EQ(p.code, 0) << p.err;
-    const Result s = run("sim '" + sc + "' --out '" + dir_ + d + "'");
+    const CliResult s = run("sim '" + sc + "' --out '" + dir_ + d + "'");
     ASSERT_EQ(s.code, 0) << s.err;
   }
   for (const char* f : {"/plan.csv", "/sim.csv"}) {
@@ -507,7 +476,7 @@ TEST_F(Hardening, TwoBatchesGiveByteIdenticalBatchCsv) {
   // gusts, turbulence and model errors drawn from the seed; two threads, so the order varies
   const std::string sc = scenario("", kBatch);
   for (const char* d : {"/a", "/b"}) {
-    const Result r = run("batch '" + sc + "' --samples 4 --threads 2 --no-figures --out '" + dir_ + d + "'");
+    const CliResult r = run("batch '" + sc + "' --samples 4 --threads 2 --no-figures --out '" + dir_ + d + "'");
     ASSERT_EQ(r.code, 0) << r.err;
   }
   const std::string a = slurp(dir_ + "/a/batch.csv"), b = slurp(dir_ + "/b/batch.csv");

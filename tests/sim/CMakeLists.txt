@@ -21,7 +21,8 @@ add_executable(sim_cli_tests
   physics_residuals.cpp
   scenario_replay_test.cpp
 )
-target_link_libraries(sim_cli_tests PRIVATE tiltwing_sim nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(sim_cli_tests PRIVATE tiltwing_sim tiltwing_test_support nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 target_compile_definitions(sim_cli_tests PRIVATE ${TILTWING_TEST_DEFS})
 add_dependencies(sim_cli_tests tiltwing)
 gtest_discover_tests(sim_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,12 +1,10 @@
 // `tiltwing sim` end to end: exit codes and messages for bad input (2) and a failed simulation (4),
 // no partial output on failure, and sim.csv plus the tracking object on success.
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -14,38 +12,25 @@
 
 #include "paper_reference.h"
 #include "planner/plan_csv.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
-const std::string kBinary = TILTWING_BINARY;
+using namespace test;
+
 const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
 
-struct CliRun {
-  int code;
-  std::string err;
-};
-
-CliRun tiltwing(const std::string& args) {
+CliResult tiltwing(const std::string& args) {
   // per process: ctest -j runs the cases side by side
-  const std::string log = ::testing::TempDir() + "cli_sim_stderr_" + std::to_string(::getpid()) + ".txt";
-  const int status = std::system((kBinary + " " + args + " >/dev/null 2>" + log).c_str());
-  std::ifstream in(log);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return ::stat(p.c_str(), &st) == 0;
+  return runTiltwing(args, ::testing::TempDir() + "cli_sim_stderr_" + std::to_string(::getpid()) + ".txt");
 }
 
 class CliSim : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = ::testing::TempDir() + "cli_sim_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::system(("rm -rf '" + dir_ + "' && mkdir -p '" + dir_ + "/out'").c_str());
+    dir_ = freshDir(testScratchPath("cli_sim_"));
+    std::filesystem::create_directories(dir_ + "/out");
     // a 5 s hover-trim plan at 0.5 m/s along a 2.5 m level path
     plan_ = ref::trimPlan(0.5, 5, 0.1);
     writePlanCsv(plan_, dir_ + "/plan.csv");
@@ -70,9 +55,9 @@ class CliSim : public ::testing::Test {
 
 TEST_F(CliSim, SuccessWritesSimCsvAndTracking) {
   std::ofstream(dir_ + "/out/summary.json") << R"({"planner": {"status": "solved"}})";
-  const CliRun r = tiltwing(args(scenario()));
+  const CliResult r = tiltwing(args(scenario()));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(exists(dir_ + "/out/sim.csv"));
+  EXPECT_TRUE(fileExists(dir_ + "/out/sim.csv"));
   std::ifstream in(dir_ + "/out/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["planner"]["status"], "solved");  // the plan stage's object is kept
@@ -88,48 +73,48 @@ TEST_F(CliSim, SuccessWritesSimCsvAndTracking) {
 }
 
 TEST_F(CliSim, ControllerOptionOverridesTheScenario) {
-  const CliRun r = tiltwing(args(scenario("controller:\n  type: tvlqr\n"), "--controller open_loop"));
+  const CliResult r = tiltwing(args(scenario("controller:\n  type: tvlqr\n"), "--controller open_loop"));
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(dir_ + "/out/summary.json");
   EXPECT_EQ(nlohmann::json::parse(in)["tracking"]["controller"], "open_loop");
 }
 
 TEST_F(CliSim, MissingPlanIsBadInput) {
-  const CliRun r = tiltwing("sim '" + scenario() + "' --plan '" + dir_ + "/none.csv' --out '" + dir_ + "/out'");
+  const CliResult r = tiltwing("sim '" + scenario() + "' --plan '" + dir_ + "/none.csv' --out '" + dir_ + "/out'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("none.csv: cannot open plan file"), std::string::npos) << r.err;
-  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+  EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
 }
 
 TEST_F(CliSim, PlanForAnotherScenarioIsBadInput) {
-  CliRun r = tiltwing(args(scenario("", 40)));
+  CliResult r = tiltwing(args(scenario("", 40)));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("does not match scenario"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("boundary.Vf_mps is 40"), std::string::npos) << r.err;
   r = tiltwing(args(scenario("", 0.5, 500)));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("path length"), std::string::npos) << r.err;
-  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+  EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
 }
 
 TEST_F(CliSim, UnknownControllerIsBadInput) {
-  CliRun r = tiltwing(args(scenario(), "--controller pid"));
+  CliResult r = tiltwing(args(scenario(), "--controller pid"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown controller 'pid'"), std::string::npos) << r.err;
   r = tiltwing(args(scenario("controller:\n  type: mpc\n")));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("scenario.yaml:11: key 'controller.type': unknown value 'mpc'"), std::string::npos) << r.err;
-  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
+  EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
 }
 
 TEST_F(CliSim, UnknownWindModelIsBadInput) {
-  const CliRun r = tiltwing(args(scenario("wind:\n  - model: hurricane\n")));
+  const CliResult r = tiltwing(args(scenario("wind:\n  - model: hurricane\n")));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("key 'wind[0].model': unknown value 'hurricane'"), std::string::npos) << r.err;
 }
 
 TEST_F(CliSim, UnknownSimKeyIsBadInput) {
-  const CliRun r = tiltwing(args(scenario("sim:\n  log_rate: 50\n")));
+  const CliResult r = tiltwing(args(scenario("sim:\n  log_rate: 50\n")));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown key 'sim.log_rate'"), std::string::npos) << r.err;
 }
@@ -138,11 +123,11 @@ TEST_F(CliSim, FailedSimulationIsExitFourWithoutOutput) {
   // no thrust: the aircraft falls 10 m away from the plan and the divergence guard stops the run
   for (double& t : plan_.thrust) t = 0;
   writePlanCsv(plan_, dir_ + "/plan.csv");
-  const CliRun r = tiltwing(args(scenario("sim:\n  max_deviation_m: 1\n")));
+  const CliResult r = tiltwing(args(scenario("sim:\n  max_deviation_m: 1\n")));
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("simulation failed (diverged)"), std::string::npos) << r.err;
-  EXPECT_FALSE(exists(dir_ + "/out/sim.csv"));
-  EXPECT_FALSE(exists(dir_ + "/out/summary.json"));
+  EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
+  EXPECT_FALSE(fileExists(dir_ + "/out/summary.json"));
 }
 
 }  // namespace

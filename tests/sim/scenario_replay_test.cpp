@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,28 +19,19 @@
 #include "physics_residuals.h"
 #include "planner/plan_csv.h"
 #include "sim/sim_log.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
+using namespace test;
+
 const std::string kBinary = TILTWING_BINARY;
 const std::string kScenarios = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return ::stat(p.c_str(), &st) == 0;
-}
 
 int runQuiet(const std::string& cmd, const std::string& log) {
   const int status = std::system((cmd + " >'" + log + "' 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string readFile(const std::string& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 long mtime(const std::string& p) {
@@ -56,17 +46,17 @@ std::string planned(const std::string& name, std::string* why) {
   const std::string scenario = kScenarios + name + ".yaml";
   const std::string dir = ::testing::TempDir() + "replay_plan_" + name + "_" + std::to_string(mtime(kBinary)) +
                           "_" + std::to_string(mtime(scenario));
-  if (exists(dir + "/plan.csv")) return dir;
+  if (fileExists(dir + "/plan.csv")) return dir;
   const std::string tmp = dir + ".tmp" + std::to_string(::getpid());
   const std::string log = tmp + ".log";
   std::system(("rm -rf '" + tmp + "'").c_str());
   const int code = runQuiet(kBinary + " plan '" + scenario + "' --out '" + tmp + "'", log);
   if (code != 0) {
-    *why = "tiltwing plan " + name + " exited " + std::to_string(code) + ":\n" + readFile(log);
+    *why = "tiltwing plan " + name + " exited " + std::to_string(code) + ":\n" + slurp(log);
     return "";
   }
   if (std::rename(tmp.c_str(), dir.c_str()) != 0) std::system(("rm -rf '" + tmp + "'").c_str());
-  return exists(dir + "/plan.csv") ? dir : "";
+  return fileExists(dir + "/plan.csv") ? dir : "";
 }
 
 struct Tracking {
@@ -87,7 +77,7 @@ Tracking simulated(const std::string& scenario, const std::string& plan_of, cons
   const int code = runQuiet(kBinary + " sim '" + kScenarios + scenario + ".yaml' --plan '" + plan_dir +
                                 "/plan.csv' --out '" + dir + "' --controller " + controller,
                             log);
-  EXPECT_EQ(code, 0) << readFile(log);
+  EXPECT_EQ(code, 0) << slurp(log);
   if (code != 0) return {};
   std::ifstream in(dir + "/summary.json");
   Tracking t{nlohmann::json::parse(in)["tracking"], dir};
@@ -101,7 +91,7 @@ Tracking simulated(const std::string& scenario, const std::string& plan_of, cons
 }
 
 #define REQUIRE_SCENARIO(name)                                                                   \
-  if (!exists(kScenarios + name + ".yaml")) GTEST_SKIP() << "scenarios/" name ".yaml does not exist yet"
+  if (!fileExists(kScenarios + name + ".yaml")) GTEST_SKIP() << "scenarios/" name ".yaml does not exist yet"
 
 // The plan's own speed inconsistency: the largest gap between its V and the speed its own inputs (T,
 // alpha) and flight-path angle give by (1), integrated along its path steps with the independent reference.
@@ -158,7 +148,7 @@ TEST(ScenarioReplay, PaperBackwardTvlqrCalm) {
 
 // forward_gust is forward plus wind: its planning sections are forward.yaml's, so forward's plan is its
 std::string planningSections(const std::string& file) {
-  const std::string t = readFile(file);
+  const std::string t = slurp(file);
   const size_t a = t.find("\naircraft:"), b = t.find("# ---- simulation");
   std::string s = t.substr(a, b == std::string::npos ? std::string::npos : b - a);
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
@@ -193,7 +183,7 @@ TEST(ScenarioReplay, ForwardUpdraftTvlqrBeatsOpenLoop) {
   // claim holds, tvlqr closer to the plan than open loop (reported beside the downdraft)
   REQUIRE_SCENARIO("forward_gust");
   REQUIRE_SCENARIO("forward");
-  std::string text = readFile(kScenarios + "forward_gust.yaml");
+  std::string text = slurp(kScenarios + "forward_gust.yaml");
   const std::string key = "direction_deg: -90";
   ASSERT_NE(text.find(key), std::string::npos);
   text.replace(text.find(key), key.size(), "direction_deg: 90 ");
@@ -214,7 +204,7 @@ TEST(ScenarioReplay, ForwardUpdraftTvlqrBeatsOpenLoop) {
                            "' --controller " + controllers[i],
                        log),
               0)
-        << readFile(log);
+        << slurp(log);
     std::ifstream in(dir + "/summary.json");
     const nlohmann::json t = nlohmann::json::parse(in)["tracking"];
     alt[i] = t["max_alt_dev_m"].get<double>();
@@ -249,12 +239,12 @@ TEST(ScenarioReplay, PhysicalCheckScriptAgrees) {
   if (t.dir.empty()) return;
   const std::string script = "python3 '" + std::string(TILTWING_SOURCE_DIR) + "/scripts/check_sim_physics.py' ";
   const std::string log = t.dir + ".check.log";
-  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/sim.csv'", log), 0) << readFile(log);
-  EXPECT_NE(readFile(log).find("physical check passed"), std::string::npos) << readFile(log);
+  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/sim.csv'", log), 0) << slurp(log);
+  EXPECT_NE(slurp(log).find("physical check passed"), std::string::npos) << slurp(log);
   SimLog l = readSimCsv(t.dir + "/sim.csv");
   for (double& v : l.thrust) v *= 0.9;
   writeSimCsv(l, t.dir + "/bad.csv");
-  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/bad.csv'", log), 1) << readFile(log);
+  EXPECT_EQ(runQuiet(script + "'" + t.dir + "/bad.csv'", log), 1) << slurp(log);
 }
 
 }  // namespace
