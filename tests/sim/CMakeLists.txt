@@ -10,7 +10,7 @@ add_executable(sim_tests
   simulator_test.cpp
   wind_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE tiltwing_sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE tiltwing_sim tiltwing_test_support GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 

@@ -12,6 +12,7 @@
 #include "sim/aircraft_loader.h"
 #include "sim/plan_consistency.h"
 #include "sim/simulator.h"
+#include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
@@ -121,13 +122,6 @@ TEST_F(SimulatorTest, TvlqrRejectsAGustBetterThanOpenLoop) {
   EXPECT_LT(cl.metrics.rms_path_dev_m, 0.5 * ol.metrics.rms_path_dev_m);
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST_F(SimulatorTest, SameSeedGivesIdenticalSimCsv) {
   const Plan plan = ref::integratedPlan(0.5, 20, 15, 0, 0.05);
   WindSettings w;
@@ -144,10 +138,10 @@ TEST_F(SimulatorTest, SameSeedGivesIdenticalSimCsv) {
   writeSimCsv(ra.log, a);
   writeSimCsv(rb.log, b);
   writeSimCsv(rc.log, c);
-  const std::string ta = readFile(a);
+  const std::string ta = test::slurp(a);
   EXPECT_GT(ta.size(), 10000u);
-  EXPECT_EQ(ta, readFile(b));
-  EXPECT_NE(ta, readFile(c));
+  EXPECT_EQ(ta, test::slurp(b));
+  EXPECT_NE(ta, test::slurp(c));
   // the turbulence is really there
   double wmax = 0;
   for (double v : ra.log.wind_z) wmax = std::max(wmax, std::abs(v));
@@ -159,7 +153,7 @@ TEST_F(SimulatorTest, SimCsvHasTheIssueColumnsAndRoundTrips) {
   const SimResult r = run(plan, ControllerType::OpenLoop);
   const std::string path = ::testing::TempDir() + "sim_cols.csv";
   writeSimCsv(r.log, path);
-  const std::string text = readFile(path);
+  const std::string text = test::slurp(path);
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "t_s,x_m,alt_m,V_mps,gamma_deg,theta_deg,iw_deg,alpha_deg,alpha_e_deg,T_N,M_Nm,T_ff_N,M_ff_Nm,"
             "wind_x_mps,wind_z_mps,x_ref_m,alt_ref_m,V_ref_mps,iw_ref_deg,gamma_lo_deg,gamma_hi_deg");
