@@ -56,6 +56,7 @@ const char* optionFor(const std::string& field) {
   if (field == "speed") return "--speed";
   if (field == "max_duration_s") return "--video-seconds";
   if (field == "crf") return "--crf";
+  if (field == "samples") return "--samples";
   return nullptr;
 }
 
@@ -69,6 +70,10 @@ void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
   v.height = static_cast<int>(cli.integer("--height", v.height, -kAny, kAny));
   v.fps = static_cast<int>(cli.integer("--fps", v.fps, -kAny, kAny));
   v.crf = static_cast<int>(cli.integer("--crf", v.crf, -kAny, kAny));
+  v.samples = static_cast<int>(cli.integer("--samples", v.samples, -kAny, kAny));
+  if (cli.has("--fxaa") && cli.has("--no-fxaa")) throw UsageError("options --fxaa and --no-fxaa contradict each other");
+  if (cli.has("--fxaa")) v.fxaa = true;
+  if (cli.has("--no-fxaa")) v.fxaa = false;
   v.camera = cli.value("--camera", v.camera);
   if (cli.has("--speed")) {
     const std::string text = cli.value("--speed");
@@ -290,6 +295,8 @@ void Run::renderVideoStage(const mjModel* model, const Plan& plan, const FlightL
                        {"fps", vs.fps},
                        {"camera", vs.camera},
                        {"crf", vs.crf},
+                       {"samples", vs.samples},
+                       {"fxaa", vs.fxaa},
                        {"render_fps", jsonNumber(v.fps)},
                        {"wall_s", jsonNumber(v.wall_s)}};
   endStage(std::to_string(v.frames) + " frames, " + fmt("%.1f", v.duration_s) + " s of video at " +
@@ -442,8 +449,8 @@ int Run::execute() {
 int runRun(const std::vector<std::string>& args) {
   CliArgs cli(args,
               {"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed",
-               "--video-seconds", "--crf"},
-              {"--no-video", "--no-figures"}, 1, 1);
+               "--video-seconds", "--crf", "--samples"},
+              {"--no-video", "--no-figures", "--fxaa", "--no-fxaa"}, 1, 1);
   const Scenario sc = loadScenario(cli.positional()[0]);
   RenderSettings render = sc.render;
   applyRenderOptions(cli, &render);

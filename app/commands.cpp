@@ -24,7 +24,7 @@ const std::vector<Command>& commands() {
       {"run", "the main job: plan, simulate, render video and figures, check thresholds, summarise",
        "tiltwing run SCENARIO [--out DIR] [--controller open_loop|tvlqr] [--junit FILE] [--no-video] [--no-figures]\n"
        "                      [--camera side|chase|wide] [--width W] [--height H] [--fps N] [--crf N]\n"
-       "                      [--speed auto|FACTOR] [--video-seconds S]",
+       "                      [--speed auto|FACTOR] [--video-seconds S] [--samples N] [--fxaa|--no-fxaa]",
        runRun},
       {"batch", "Monte Carlo robustness: fly many gust and model-error samples of one plan, per controller",
        "tiltwing batch SCENARIO [--samples N] [--seed S] [--out DIR] [--threads T] [--controllers open_loop,tvlqr]\n"

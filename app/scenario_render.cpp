@@ -1,7 +1,7 @@
 // The sections only `tiltwing run` reads. Every key is optional; the defaults are those of
 // render/video_settings.h and render/flight_scenery.h (see docs/run.md):
 //
-//   render:  {video, figures, width, height, fps, camera: side | chase | wide, crf, preset, samples,
+//   render:  {video, figures, width, height, fps, camera: side | chase | wide, crf, preset, samples, fxaa,
 //             speed: auto | FACTOR, auto_max_duration_s, max_duration_s, strip_charts, overlay,
 //             progress, threaded_encode, title, figure_size: [w, h],
 //             scenery: {path, tube, trail, thrust_arrow, markers, tube_exaggeration, thrust_m_per_kN,
@@ -65,6 +65,7 @@ void readRender(YamlMap& m, RenderSettings* r) {
   v.crf = static_cast<int>(m.integer("crf", v.crf, -kAnyInt, kAnyInt));
   v.preset = m.string("preset", v.preset);
   v.samples = static_cast<int>(m.integer("samples", v.samples, -kAnyInt, kAnyInt));
+  v.fxaa = m.boolean("fxaa", v.fxaa);
   v.speed = readSpeed(m, v.speed);
   v.auto_max_duration_s = m.number("auto_max_duration_s", v.auto_max_duration_s, -kAnyNumber, kAnyNumber);
   v.max_duration_s = m.number("max_duration_s", v.max_duration_s, -kAnyNumber, kAnyNumber);

@@ -1,6 +1,7 @@
 // Render throughput at 1280x720 with 4x MSAA: the end-to-end video pipeline (scene, overlay,
 // strip charts, readback, RGB->YUV, x264, mp4) beside bare mjr_render + mjr_readPixels of the
-// same scene, plus the stages in between so a miss can be located.
+// same scene, plus the stages in between so a miss can be located. BareVsPipeline also measures
+// the default anti-aliasing, FXAA without multisampling (render/fxaa.h), in the same rounds.
 //   render_bench [MODEL.xml [plan.csv sim.csv]] [--benchmark_* flags]
 //   env TILTWING_BENCH_SAMPLES=0|2|4, TILTWING_BENCH_PRESET=ultrafast|veryfast|... override the defaults
 #include <benchmark/benchmark.h>
@@ -21,7 +22,9 @@
 #include "planner/plan_csv.h"
 #include "render/async_encoder.h"
 #include "render/frame_composer.h"
+#include "render/fxaa.h"
 #include "render/video_encoder.h"
+#include "render/video_renderer.h"
 #include "sim/aircraft_loader.h"
 #include "../tests/render/synthetic_flight.h"
 
@@ -32,7 +35,7 @@ struct Setup {
   UniqueMjModel model;
   Plan plan;
   FlightLog log;
-  VideoSettings settings;  // the defaults: 1280x720, 30 fps, 4x MSAA, crf 23, veryfast, side camera
+  VideoSettings settings;  // 1280x720, 30 fps, 4x MSAA (not the FXAA default), crf 23, ultrafast, side camera
 };
 Setup* g = nullptr;
 
@@ -99,6 +102,40 @@ void BM_EncodeOnly(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// FXAA alone on real frames rendered without multisampling (the copy restores the input each time)
+void BM_FxaaOnly(benchmark::State& state) {
+  VideoSettings s = g->settings;
+  s.samples = 0;
+  s.fxaa = true;
+  std::vector<std::vector<std::uint8_t>> frames;
+  mjrRect vp{0, 0, 0, 0};
+  {
+    GlContext gl;
+    FrameComposer fc(gl, g->model.get(), g->plan, g->log, s);
+    vp = fc.sceneViewport();
+    for (int i = 0; i < 10; ++i) {
+      frames.emplace_back(static_cast<size_t>(s.width) * s.height * 3);
+      fc.buildScene(i * 30);
+      fc.render();
+      fc.readBottomUp(frames.back().data());
+    }
+  }
+  Fxaa fxaa(s.width, s.height);
+  std::vector<std::uint8_t> work(frames[0].size());
+  size_t i = 0;
+  long edges = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::copy(frames[i % frames.size()].begin(), frames[i % frames.size()].end(), work.begin());
+    ++i;
+    state.ResumeTiming();
+    fxaa.apply(work.data(), {vp.left, vp.bottom, vp.width, vp.height});
+    edges += fxaa.lastEdgePixels();
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["edge_px"] = static_cast<double>(edges) / std::max<size_t>(1, i);
+}
+
 // end to end, as renderVideo() runs it: compose each frame, encode on a second thread (arg 1) or inline (arg 0)
 void BM_Pipeline(benchmark::State& state) {
   const bool threaded = state.range(0) != 0;
@@ -146,25 +183,42 @@ void BM_BareVsPipeline(benchmark::State& state) {
   GlContext gl;
   FrameComposer bare(gl, g->model.get(), g->plan, g->log, s);
   FrameComposer full(gl, g->model.get(), g->plan, g->log, s);
+  // the alternative anti-aliasing: no multisampling, FXAA on the encoder thread (render.fxaa)
+  VideoSettings sf = s;
+  sf.samples = 0;
+  sf.fxaa = true;
+  FrameComposer bare_noaa(gl, g->model.get(), g->plan, g->log, sf);
+  FrameComposer fx(gl, g->model.get(), g->plan, g->log, sf);
   VideoEncoderSettings es;
   es.width = s.width, es.height = s.height, es.fps = s.fps, es.crf = s.crf, es.preset = s.preset;
   auto async = std::make_unique<AsyncVideoEncoder>(tmpMp4() + ".a.mp4", es);
   auto inl = std::make_unique<VideoEncoder>(tmpMp4() + ".i.mp4", es);
+  auto afx = std::make_unique<AsyncVideoEncoder>(tmpMp4() + ".f.mp4", es, 3, frameFilter(sf, fx));
   std::vector<std::uint8_t> rgb(static_cast<size_t>(s.width) * s.height * 3);
   bare.buildScene(bare.frameCount() / 3);
+  bare_noaa.buildScene(bare_noaa.frameCount() / 3);
   const int batch = 12;
-  double wall[3] = {0, 0, 0}, cpu[3] = {0, 0, 0};
+  double wall[5] = {0, 0, 0, 0, 0}, cpu[5] = {0, 0, 0, 0, 0};
+  int kf = 0;
   long frames = 0;
   int k = 0;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
-    for (int mode = 0; mode < 3; ++mode) {
+    for (int mode = 0; mode < 5; ++mode) {
       const auto w0 = Clock::now();
       const double c0 = processCpu();
       for (int i = 0; i < batch; ++i) {
-        if (mode == 0) {
-          bare.renderer().render(bare.sceneViewport());
-          bare.renderer().readPixelsBottomUp(rgb.data());
+        if (mode == 0 || mode == 3) {
+          FrameComposer& b = mode == 0 ? bare : bare_noaa;
+          b.renderer().render(b.sceneViewport());
+          b.renderer().readPixelsBottomUp(rgb.data());
+          continue;
+        }
+        if (mode == 4) {
+          fx.buildScene(kf++ % fx.frameCount());
+          fx.render();
+          fx.readBottomUp(afx->acquire());
+          afx->submit();
           continue;
         }
         full.buildScene(k++ % full.frameCount());
@@ -178,6 +232,7 @@ void BM_BareVsPipeline(benchmark::State& state) {
         }
       }
       if (mode == 2) async->drain();  // the batch's frames are encoded within its time
+      if (mode == 4) afx->drain();
       wall[mode] += std::chrono::duration<double>(Clock::now() - w0).count();
       cpu[mode] += processCpu() - c0;
     }
@@ -185,8 +240,14 @@ void BM_BareVsPipeline(benchmark::State& state) {
   }
   async->finish();
   inl->finish();
+  afx->finish();
   std::remove((tmpMp4() + ".a.mp4").c_str());
   std::remove((tmpMp4() + ".i.mp4").c_str());
+  std::remove((tmpMp4() + ".f.mp4").c_str());
+  state.counters["bare_noaa_fps"] = frames / wall[3];
+  state.counters["fxaa_fps"] = frames / wall[4];
+  state.counters["bare_noaa_cpu_ms"] = 1000 * cpu[3] / frames;
+  state.counters["fxaa_cpu_ms"] = 1000 * cpu[4] / frames;
   state.counters["bare_fps"] = frames / wall[0];
   state.counters["inline_fps"] = frames / wall[1];
   state.counters["async_fps"] = frames / wall[2];
@@ -241,6 +302,9 @@ int main(int argc, char** argv) {
     setup.log = testing_flight::log(setup.plan);
   }
   setup.settings.progress = false;
+  // the baseline is the "with anti-aliasing": 4x MSAA; BareVsPipeline adds the FXAA default
+  setup.settings.samples = 4;
+  setup.settings.fxaa = false;
   // overrides for exploring the trade-offs (the headline numbers use the defaults)
   if (const char* v = std::getenv("TILTWING_BENCH_SAMPLES")) setup.settings.samples = std::atoi(v);
   if (const char* v = std::getenv("TILTWING_BENCH_PRESET")) setup.settings.preset = v;
@@ -251,6 +315,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BuildScene", BM_BuildScene)->MinTime(1.0)->UseRealTime();
   benchmark::RegisterBenchmark("ComposeFrame", BM_ComposeFrame)->MinTime(min_time)->UseRealTime();
   benchmark::RegisterBenchmark("EncodeOnly", BM_EncodeOnly)->MinTime(min_time)->UseRealTime();
+  benchmark::RegisterBenchmark("FxaaOnly", BM_FxaaOnly)->MinTime(1.0)->UseRealTime();
   benchmark::RegisterBenchmark("Pipeline", BM_Pipeline)->Arg(0)->MinTime(min_time)->UseRealTime();
   benchmark::RegisterBenchmark("Pipeline", BM_Pipeline)->Arg(1)->MinTime(min_time)->UseRealTime();
   Reporter rep;
@@ -277,6 +342,14 @@ int main(int argc, char** argv) {
     const double best = std::max(p["inline_fps"], p["async_fps"]);
     std::printf("  targets: pipeline >= 85%% of bare: %s;  pipeline >= 30 fps: %s\n",
                 best >= 0.85 * bare ? "met" : "MISSED", best >= 30 ? "met" : "MISSED");
+    std::printf("anti-aliasing by FXAA instead (render.samples: 0, render.fxaa: true), same rounds:\n");
+    std::printf("  bare, no multisampling               : %5.1f fps  (%.1f ms CPU per frame)\n", p["bare_noaa_fps"],
+                p["bare_noaa_cpu_ms"]);
+    std::printf("  end-to-end + FXAA, second thread     : %5.1f fps  (%.1f ms CPU per frame) = %.0f%% of the MSAA "
+                "bare rate, %.0f%% of its own bare rate\n", p["fxaa_fps"], p["fxaa_cpu_ms"], 100 * p["fxaa_fps"] / bare,
+                100 * p["fxaa_fps"] / p["bare_noaa_fps"]);
+    std::printf("  targets with FXAA: pipeline >= 85%% of its bare rate: %s;  pipeline >= 30 fps: %s\n",
+                p["fxaa_fps"] >= 0.85 * p["bare_noaa_fps"] ? "met" : "MISSED", p["fxaa_fps"] >= 30 ? "met" : "MISSED");
     std::printf("  load average at the end: %s\n", loadAverage().c_str());
   }
   benchmark::Shutdown();

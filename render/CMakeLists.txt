@@ -10,6 +10,7 @@ add_library(tiltwing_render
   flight_log.cpp
   flight_scenery.cpp
   frame_composer.cpp
+  fxaa.cpp
   gl_context.cpp
   mj_error_scope.cpp
   png_writer.cpp

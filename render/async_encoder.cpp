@@ -1,9 +1,12 @@
 #include "render/async_encoder.h"
 
+#include <utility>
+
 namespace tiltwing {
 
-AsyncVideoEncoder::AsyncVideoEncoder(const std::string& path, const VideoEncoderSettings& s, int depth)
-    : enc_(path, s) {
+AsyncVideoEncoder::AsyncVideoEncoder(const std::string& path, const VideoEncoderSettings& s, int depth,
+                                     FrameFilter filter)
+    : enc_(path, s), filter_(std::move(filter)) {
   if (depth < 1) depth = 1;
   buffers_.resize(static_cast<size_t>(depth));
   for (int i = 0; i < depth; ++i) {
@@ -61,7 +64,11 @@ void AsyncVideoEncoder::run() {
     }
     try {
       // after a failure the frames are only recycled, so the producer sees the error and stops
-      if (!error_) enc_.addFrame(buffers_[static_cast<size_t>(idx)].data(), true);
+      if (!error_) {
+        std::uint8_t* frame = buffers_[static_cast<size_t>(idx)].data();
+        if (filter_) filter_(frame);
+        enc_.addFrame(frame, true);
+      }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu_);
       error_ = std::current_exception();

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -17,8 +18,11 @@ namespace tiltwing {
 /// A VideoEncoder driven by a worker thread. Frames are RGB24 in OpenGL's bottom-up order.
 class AsyncVideoEncoder {
  public:
+  /// Work done on each frame, in place, on the worker thread before it is encoded (e.g. FXAA).
+  using FrameFilter = std::function<void(std::uint8_t* rgb)>;
   /// Opens the encoder (errors are thrown here) and starts the worker with `depth` buffers.
-  AsyncVideoEncoder(const std::string& path, const VideoEncoderSettings& settings, int depth = 3);
+  AsyncVideoEncoder(const std::string& path, const VideoEncoderSettings& settings, int depth = 3,
+                    FrameFilter filter = nullptr);
   /// Stops the worker; without finish() the output is discarded.
   ~AsyncVideoEncoder();
   AsyncVideoEncoder(const AsyncVideoEncoder&) = delete;
@@ -39,6 +43,7 @@ class AsyncVideoEncoder {
   void run();
   void rethrow();
   VideoEncoder enc_;
+  FrameFilter filter_;
   std::vector<std::vector<std::uint8_t>> buffers_;
   std::vector<int> free_, queue_;  // buffer indices
   int current_ = -1, submitted_ = 0;

@@ -6,12 +6,21 @@
 
 #include "planner/cancellation.h"
 #include "render/async_encoder.h"
+#include "render/fxaa.h"
 #include "render/frame_composer.h"
 #include "render/gl_context.h"
 #include "render/progress_bar.h"
 #include "render/video_encoder.h"
 
 namespace tiltwing {
+
+std::function<void(std::uint8_t* rgb)> frameFilter(const VideoSettings& s, const FrameComposer& frames) {
+  if (!s.fxaa) return {};
+  const mjrRect vp = frames.sceneViewport();
+  const PixelRect region{vp.left, vp.bottom, vp.width, vp.height};
+  auto fxaa = std::make_shared<Fxaa>(s.width, s.height);  // shared: std::function copies its target
+  return [fxaa, region](std::uint8_t* rgb) { fxaa->apply(rgb, region); };
+}
 
 VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog& log, const VideoSettings& s,
                         const std::string& path) {
@@ -29,7 +38,7 @@ VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog&
   const int n = frames.frameCount();
   ProgressBar bar("render " + path, n, s.progress ? stderr : nullptr);
   if (s.threaded_encode) {
-    AsyncVideoEncoder enc(path, es);
+    AsyncVideoEncoder enc(path, es, 3, frameFilter(s, frames));
     for (int k = 0; k < n; ++k) {
       throwIfCancelled("the video");  // unwinding removes the encoder's temporary file
       frames.buildScene(k);
@@ -41,12 +50,14 @@ VideoReport renderVideo(const mjModel* model, const Plan& plan, const FlightLog&
     enc.finish();
   } else {
     VideoEncoder enc(path, es);
+    const auto filter = frameFilter(s, frames);
     std::vector<std::uint8_t> rgb(static_cast<size_t>(s.width) * s.height * 3);
     for (int k = 0; k < n; ++k) {
       throwIfCancelled("the video");  // unwinding removes the encoder's temporary file
       frames.buildScene(k);
       frames.render();
       frames.readBottomUp(rgb.data());
+      if (filter) filter(rgb.data());
       enc.addFrame(rgb.data(), true);
       bar.update(k + 1);
     }

@@ -24,7 +24,10 @@ struct VideoSettings {
   int crf = 23;                     // x264 quality: 0 lossless .. 51 worst (18 visually lossless)
   std::string preset = "ultrafast"; // x264 speed/size: ultrafast costs ~4.6 ms a 720p frame here against
                                     // veryfast's ~10.7 ms (files ~2.7x larger, ~3 Mbit/s at crf 23)
-  int samples = 4;                  // multisample anti-aliasing; 0 = off
+  int samples = 0;                  // multisample anti-aliasing (4 = 4x MSAA); 0 = off. On llvmpipe 4x MSAA
+                                    // halves the frame rate (18 against 35 fps at 720p here)
+  bool fxaa = true;                 // post-process anti-aliasing of the 3D view on the encoder thread (render/fxaa.h):
+                                    // keeps 720p in real time here, with edges close to 4x MSAA's
   double speed = 0;                 // playback speed factor (2 = twice real time); 0 = auto
   double auto_max_duration_s = 60;  // auto speed: smallest 1-1.5-2-3-4-5-6-8 factor keeping the video this short
   double max_duration_s = 0;        // stop the video after this long [s]; 0 = whole flight

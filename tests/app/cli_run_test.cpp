@@ -297,6 +297,15 @@ TEST_F(CliRun, BadRenderSettingsAreExitTwoNamingTheKey) {
   r = run("run " + scenario() + " --out " + out_ + " --camera top");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("option --camera: render.camera: unknown camera 'top'"), std::string::npos) << r.err;
+  r = run("run " + scenario() + " --out " + out_ + " --samples 32");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("option --samples: render.samples: must be in [0, 16], got 32"), std::string::npos) << r.err;
+  r = run("run " + scenario() + " --out " + out_ + " --fxaa --no-fxaa");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("options --fxaa and --no-fxaa contradict each other"), std::string::npos) << r.err;
+  r = run("run " + scenario("  fxaa: maybe\n") + " --out " + out_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("key 'render.fxaa'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out_)) << "bad input must not create the output folder";
 }
 

@@ -1,5 +1,6 @@
 add_executable(render_tests
   flight_log_test.cpp
+  fxaa_test.cpp
   scene_renderer_test.cpp
   video_encoder_test.cpp
   video_renderer_test.cpp
