@@ -33,7 +33,7 @@ void Fxaa::apply(std::uint8_t* rgb, const PixelRect& region) {
   edge_at_.clear();
   edge_rgb_.clear();
   const std::uint8_t* lu = luma_.data();
-  static constexpr int kSteps[] = {1, 1, 1, 1, 2, 2, 2, 2, 4, 8};  // sums to kReach - 1
+  static constexpr int kSteps[] = {1, 1, 1, 1, 2, 2, 2, 2, 4, 8};  // 24 px at most: within kReach
   // the flat test in 8-bit fixed point: range < max(min threshold, threshold * lmax)
   const int thr_min256 = static_cast<int>(std::lround(s_.edge_threshold_min * 255 * 256));
   const int thr256 = static_cast<int>(std::lround(s_.edge_threshold * 256));
@@ -49,7 +49,7 @@ void Fxaa::apply(std::uint8_t* rgb, const PixelRect& region) {
       const int lmax = std::max(std::max(std::max(lm, ln), std::max(ls, le)), lw);
       const int lmin = std::min(std::min(std::min(lm, ln), std::min(ls, le)), lw);
       const int range = lmax - lmin;
-      // flat neighbourhoods (most of a frame) are copied: the early exit keeps the filter cheap
+      // flat neighbourhoods (most of a frame) stay as they are: the early exit keeps the filter cheap
       if (256 * range < std::max(thr_min256, thr256 * lmax)) {
         continue;
       }
