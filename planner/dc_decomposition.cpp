@@ -148,24 +148,28 @@ void DcDecomposition::buildTable(double v_lo, double v_hi, double tau_hi) {
   for (int j = 0; j < nt; ++j) grid_tau_[j] = tau_hi * j / (nt - 1);
   table_.assign(static_cast<size_t>(nv) * nt, DcPair{});
   report_ = TableReport{};
-  report_.nodes = nv * nt;
-  report_.min_g2 = report_.min_h2 = 1e300;
   for (int i = 0; i < nv; ++i) {
     throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
     const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
     for (int j = 0; j < nt; ++j) {
       DcSplitResult r = split(e, grid_tau_[j]);
-      report_.fit_max = std::max(report_.fit_max, r.fit_max);
-      report_.fit_rms_max = std::max(report_.fit_rms_max, r.fit_rms);
-      report_.inflation_max = std::max(report_.inflation_max, r.inflation);
-      report_.min_g2 = std::min(report_.min_g2, r.min_g2);
-      report_.min_h2 = std::min(report_.min_h2, r.min_h2);
+      report_.add(r);
       table_[static_cast<size_t>(i) * nt + j] = std::move(r.pair);
     }
   }
+}
+
+void DcDecomposition::TableReport::add(const DcSplitResult& r) {
+  if (nodes == 0) min_g2 = min_h2 = 1e300;
+  ++nodes;
+  fit_max = std::max(fit_max, r.fit_max);
+  fit_rms_max = std::max(fit_rms_max, r.fit_rms);
+  inflation_max = std::max(inflation_max, r.inflation);
+  min_g2 = std::min(min_g2, r.min_g2);
+  min_h2 = std::min(min_h2, r.min_h2);
   // rounding in the eigen-decomposition may leave -1e-9-level curvature; anything larger is a failure
-  const double tol = -1e-6 * std::max(1.0, std::fabs(report_.min_g2));
-  report_.convex = report_.min_g2 >= tol && report_.min_h2 >= tol;
+  const double tol = -1e-6 * std::max(1.0, std::fabs(min_g2));
+  convex = min_g2 >= tol && min_h2 >= tol;
 }
 
 DcPair DcDecomposition::at(double energy, double tau) const {

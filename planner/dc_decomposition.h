@@ -79,6 +79,8 @@ class DcDecomposition {
     int nodes = 0;
     double fit_max = 0, fit_rms_max = 0, inflation_max = 0, min_g2 = 0, min_h2 = 0;
     bool convex = true;
+    /// Takes one split's diagnostics into the report (the table's nodes, or per-step splits).
+    void add(const DcSplitResult& r);
   };
   const TableReport& report() const { return report_; }
   const DcSettings& settings() const { return s_; }

@@ -420,8 +420,8 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
     tp.g.resize(n);
     tp.h.resize(n);
     TubeWarmStart warm;  // primal-dual point of the previous inner iteration
-    std::vector<DcPair> pairs;  // (N) DC pairs at (E_k, tau_k), fixed while E is
-    std::vector<double> pairs_energy;
+    std::vector<DcPair> pairs(n);             // (N) DC pairs at (E_k, tau_k); tau is fixed in this outer
+    std::vector<double> pairs_energy(n, -1);  // (N) the E_k each pair was made for
     for (int inner = 1; inner <= s.loop.inner_max_iter; ++inner) {
       t0 = Clock::now();
       tp.energy = guess.energy;
@@ -439,23 +439,12 @@ PlanResult planTransition(const AircraftParams& p, const Path& path, const Bound
           tp.alpha_lo[k] = lo;
           tp.alpha_hi[k] = hi;
         }
-        if (pairs.size() != n || pairs_energy[k] != tp.energy[k]) {
-          pairs.resize(n);
-          pairs_energy.resize(n, -1.0);
+        if (pairs_energy[k] != tp.energy[k]) {
           if (s.dc.mode == DcSettings::Mode::PerStep) {
             // the split's own diagnostics stand in for the table's
-            const DcSplitResult split = dc->split(tp.energy[k], tau[k]);
-            pairs[k] = split.pair;
-            auto& rep = res.dc_report;
-            if (rep.nodes == 0) rep.min_g2 = rep.min_h2 = 1e300;
-            ++rep.nodes;
-            rep.fit_max = std::max(rep.fit_max, split.fit_max);
-            rep.fit_rms_max = std::max(rep.fit_rms_max, split.fit_rms);
-            rep.inflation_max = std::max(rep.inflation_max, split.inflation);
-            rep.min_g2 = std::min(rep.min_g2, split.min_g2);
-            rep.min_h2 = std::min(rep.min_h2, split.min_h2);
-            const double tol = -1e-6 * std::max(1.0, std::fabs(rep.min_g2));
-            rep.convex = rep.min_g2 >= tol && rep.min_h2 >= tol;
+            DcSplitResult split = dc->split(tp.energy[k], tau[k]);
+            res.dc_report.add(split);
+            pairs[k] = std::move(split.pair);
           } else {
             pairs[k] = dc->at(tp.energy[k], tau[k]);
           }
