@@ -9,10 +9,11 @@
 
 #include "planner/plan.h"
 #include "render/flight_log.h"
-#include "render/frame_composer.h"
 #include "render/video_settings.h"
 
 namespace tiltwing {
+
+class FrameComposer;
 
 /// What renderVideo() made.
 struct VideoReport {

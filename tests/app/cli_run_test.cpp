@@ -33,6 +33,7 @@ extern "C" {
 #include "planner/plan_csv.h"
 #include "sim/sim_log.h"
 #include "tests/support/cli_harness.h"
+#include "tests/support/mp4_probe.h"
 
 namespace tiltwing {
 namespace {
@@ -47,35 +48,6 @@ const std::string kModel = kSource + "/models/vahana.xml";
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);  // throws on a missing or half-written file
-}
-
-struct Probe {
-  AVCodecID codec = AV_CODEC_ID_NONE;
-  int width = 0, height = 0, packets = 0;
-  double duration_s = 0;
-};
-
-Probe probe(const std::string& path) {
-  Probe p;
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return p;
-  avformat_find_stream_info(fmt, nullptr);
-  const int vs = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (vs >= 0) {
-    const AVStream* st = fmt->streams[vs];
-    p.codec = st->codecpar->codec_id;
-    p.width = st->codecpar->width;
-    p.height = st->codecpar->height;
-    p.duration_s = st->duration * av_q2d(st->time_base);
-    AVPacket* pkt = av_packet_alloc();
-    while (av_read_frame(fmt, pkt) >= 0) {
-      p.packets += pkt->stream_index == vs;
-      av_packet_unref(pkt);
-    }
-    av_packet_free(&pkt);
-  }
-  avformat_close_input(&fmt);
-  return p;
 }
 
 bool pngSize(const std::string& path, int* w, int* h) {
@@ -215,7 +187,7 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   EXPECT_EQ(listed, expected);
 
   // the video: H.264 at the scenario's size; frames = flight time / playback speed * fps, both ends
-  const Probe p = probe(out_ + "/transition.mp4");
+  const test::Mp4Probe p = test::probeMp4(out_ + "/transition.mp4");
   EXPECT_EQ(p.codec, AV_CODEC_ID_H264);
   EXPECT_EQ(p.width, 960);
   EXPECT_EQ(p.height, 540);

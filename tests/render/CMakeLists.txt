@@ -5,7 +5,7 @@ add_executable(render_tests
   video_encoder_test.cpp
   video_renderer_test.cpp
 )
-target_link_libraries(render_tests PRIVATE tiltwing_render PkgConfig::LIBAV PNG::PNG GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE tiltwing_render tiltwing_test_support PkgConfig::LIBAV PNG::PNG GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE ${TILTWING_TEST_DEFS})
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 

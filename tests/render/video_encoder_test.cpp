@@ -15,42 +15,10 @@ extern "C" {
 
 #include "planner/atomic_file.h"
 #include "render/video_encoder.h"
+#include "tests/support/mp4_probe.h"
 
 namespace tiltwing {
 namespace {
-
-struct Probe {
-  AVCodecID codec = AV_CODEC_ID_NONE;
-  int width = 0, height = 0, packets = 0;
-  int64_t nb_frames = 0;
-  double duration_s = 0;
-  AVPixelFormat pix_fmt = AV_PIX_FMT_NONE;
-};
-
-Probe probe(const std::string& path) {
-  Probe p;
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return p;
-  avformat_find_stream_info(fmt, nullptr);
-  const int vs = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (vs >= 0) {
-    const AVStream* st = fmt->streams[vs];
-    p.codec = st->codecpar->codec_id;
-    p.width = st->codecpar->width;
-    p.height = st->codecpar->height;
-    p.pix_fmt = static_cast<AVPixelFormat>(st->codecpar->format);
-    p.nb_frames = st->nb_frames;
-    p.duration_s = st->duration * av_q2d(st->time_base);
-    AVPacket* pkt = av_packet_alloc();
-    while (av_read_frame(fmt, pkt) >= 0) {
-      p.packets += pkt->stream_index == vs;
-      av_packet_unref(pkt);
-    }
-    av_packet_free(&pkt);
-  }
-  avformat_close_input(&fmt);
-  return p;
-}
 
 std::vector<std::uint8_t> testFrame(int w, int h, int k) {
   std::vector<std::uint8_t> rgb(static_cast<size_t>(w) * h * 3);
@@ -83,7 +51,7 @@ TEST(VideoEncoder, ClipReadsBackWithSizeCodecFramesAndDuration) {
   }
   ASSERT_TRUE(std::filesystem::exists(path));
   EXPECT_FALSE(std::filesystem::exists(VideoEncoder::tempPathFor(path)));
-  const Probe p = probe(path);
+  const test::Mp4Probe p = test::probeMp4(path);
   EXPECT_EQ(p.codec, AV_CODEC_ID_H264);
   EXPECT_EQ(p.width, 320);
   EXPECT_EQ(p.height, 240);

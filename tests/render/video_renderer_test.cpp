@@ -19,6 +19,7 @@ extern "C" {
 #include "render/video_renderer.h"
 #include "sim/aircraft_loader.h"
 #include "synthetic_flight.h"
+#include "tests/support/mp4_probe.h"
 
 namespace tiltwing {
 namespace {
@@ -64,34 +65,6 @@ TEST(FrameComposer, FramesOfTheRealModelAreLitAndChange) {
   }
 }
 
-struct Probe {
-  AVCodecID codec = AV_CODEC_ID_NONE;
-  int width = 0, height = 0, packets = 0;
-  double duration_s = 0;
-};
-
-Probe probe(const std::string& path) {
-  Probe p;
-  AVFormatContext* fmt = nullptr;
-  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return p;
-  avformat_find_stream_info(fmt, nullptr);
-  const int vs = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (vs >= 0) {
-    p.codec = fmt->streams[vs]->codecpar->codec_id;
-    p.width = fmt->streams[vs]->codecpar->width;
-    p.height = fmt->streams[vs]->codecpar->height;
-    p.duration_s = fmt->streams[vs]->duration * av_q2d(fmt->streams[vs]->time_base);
-    AVPacket* pkt = av_packet_alloc();
-    while (av_read_frame(fmt, pkt) >= 0) {
-      p.packets += pkt->stream_index == vs;
-      av_packet_unref(pkt);
-    }
-    av_packet_free(&pkt);
-  }
-  avformat_close_input(&fmt);
-  return p;
-}
-
 TEST(RenderVideo, ShortClipReadsBack) {
   UniqueMjModel model = loadModel(kModel);
   const Plan plan = testing_flight::plan();
@@ -104,7 +77,7 @@ TEST(RenderVideo, ShortClipReadsBack) {
   const VideoReport r = renderVideo(model.get(), plan, log, s, path);
   EXPECT_EQ(r.frames, 21);
   EXPECT_DOUBLE_EQ(r.speed, 4);
-  const Probe p = probe(path);
+  const test::Mp4Probe p = test::probeMp4(path);
   EXPECT_EQ(p.codec, AV_CODEC_ID_H264);
   EXPECT_EQ(p.width, 320);
   EXPECT_EQ(p.height, 180);
