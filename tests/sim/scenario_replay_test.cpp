@@ -71,7 +71,10 @@ Tracking simulated(const std::string& scenario, const std::string& plan_of, cons
   const std::string plan_dir = planned(plan_of, &why);
   EXPECT_FALSE(plan_dir.empty()) << why;
   if (plan_dir.empty()) return {};
-  const std::string dir = ::testing::TempDir() + "replay_" + scenario + "_" + controller;
+  // per process: ctest -j runs cases that fly the same scenario side by side, and one would read the
+  // summary.json the other has just removed
+  const std::string dir =
+      ::testing::TempDir() + "replay_" + scenario + "_" + controller + "_" + std::to_string(::getpid());
   const std::string log = dir + ".sim.log";
   std::system(("rm -rf '" + dir + "'").c_str());
   const int code = runQuiet(kBinary + " sim '" + kScenarios + scenario + ".yaml' --plan '" + plan_dir +
