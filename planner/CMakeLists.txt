@@ -1,8 +1,6 @@
 # planner: the paper's Algorithm 1. Depends on Eigen and the solvers only (never MuJoCo or OpenGL).
 add_library(tiltwing_planner
   aerodynamics.cpp
-  atomic_file.cpp
-  cancellation.cpp
   dc_decomposition.cpp
   initial_guess.cpp
   ipopt_status.cpp
@@ -11,13 +9,16 @@ add_library(tiltwing_planner
   plan_csv.cpp
   planner.cpp
   polynomial.cpp
+  refinement.cpp
+  refinement_nlp.cpp
   speed_profile.cpp
   speed_profile_cuts.cpp
   speed_profile_lp.cpp
   speed_profile_nlp.cpp
+  structured_ipm.cpp
   transition_dynamics.cpp
   tube_program.cpp
 )
 target_include_directories(tiltwing_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tiltwing_planner PUBLIC Eigen3::Eigen
+target_link_libraries(tiltwing_planner PUBLIC tiltwing_common Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT PkgConfig::CLP tiltwing::glpk ${TILTWING_NLOPT})
