@@ -14,7 +14,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/ipopt_status.h"
 #include "planner/longitudinal_dynamics.h"
 #include "planner/refinement_nlp.h"

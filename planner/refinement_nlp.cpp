@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 
 namespace tiltwing {
 

@@ -2,8 +2,10 @@ add_executable(planner_tests
   aerodynamics_test.cpp
   dc_decomposition_test.cpp
   path_test.cpp
+  refinement_test.cpp
   tube_program_test.cpp
   speed_profile_test.cpp
+  structured_ipm_test.cpp
 )
 # IPOPT headers: speed_profile_test checks the TNLP callbacks directly
 target_link_libraries(planner_tests PRIVATE tiltwing_planner tiltwing_sim GTest::gtest_main PkgConfig::IPOPT)
