@@ -75,9 +75,11 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswsca
 find_package(PNG REQUIRED)
 
 # ---- project ----
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(eval)
 add_subdirectory(app)
 
 if(TILTWING_BUILD_TESTS)

@@ -9,16 +9,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
-#include "app/batch_metrics.h"
-#include "app/batch_report.h"
-#include "app/batch_runner.h"
-#include "app/batch_stage.h"
+#include "eval/batch_metrics.h"
+#include "eval/batch_report.h"
+#include "eval/batch_runner.h"
+#include "eval/batch_stage.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/summary.h"
-#include "planner/atomic_file.h"
+#include "eval/summary.h"
+#include "common/atomic_file.h"
 #include "planner/plan_csv.h"
 #include "render/batch_figures.h"
 #include "render/gl_context.h"
@@ -28,6 +29,29 @@
 namespace tiltwing {
 
 namespace {
+
+// parses "open_loop,tvlqr"; throws UsageError naming `option` for an unknown or repeated name
+std::vector<ControllerType> parseControllerList(const std::string& list, const std::string& option) {
+  std::vector<ControllerType> out;
+  std::set<std::string> seen;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = list.find(',', start);
+    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    ControllerType t;
+    if (!parseControllerType(name, &t)) {
+      throw UsageError("option " + option + ": unknown controller '" + name + "' (expected a comma-separated list of: "
+                       "open_loop, tvlqr)");
+    }
+    if (!seen.insert(name).second) throw UsageError("option " + option + ": controller '" + name + "' given twice");
+    out.push_back(t);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -93,7 +117,7 @@ int runBatch(const std::vector<std::string>& args) {
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   ensureOutputDir(out);
-  // SIGINT stops the batch through the cooperative cancellation (planner/cancellation.h): the
+  // SIGINT stops the batch through the cooperative cancellation (common/cancellation.h): the
   // samples and the planner poll for it, and every output is atomic, so an interrupted batch leaves
   // the previous complete files or none and exits 130
 

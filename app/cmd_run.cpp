@@ -10,16 +10,16 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/checks.h"
+#include "eval/checks.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "app/junit_report.h"
-#include "app/plan_stage.h"
-#include "app/sim_stage.h"
-#include "app/summary.h"
-#include "planner/atomic_file.h"
-#include "planner/cancellation.h"
+#include "eval/junit_report.h"
+#include "eval/plan_stage.h"
+#include "eval/sim_stage.h"
+#include "eval/summary.h"
+#include "common/atomic_file.h"
+#include "common/cancellation.h"
 #include "planner/plan_csv.h"
 #include "render/figures.h"
 #include "render/gl_context.h"
@@ -344,7 +344,7 @@ int Run::guarded(Body&& body) {
     return fail(kExitOutputFailed, e.what());
   } catch (const std::exception& e) {
     return fail(kExitInternal, std::string("internal error: ") + e.what());
-  } catch (const Cancelled& c) {  // not a std::exception (planner/cancellation.h)
+  } catch (const Cancelled& c) {  // not a std::exception (common/cancellation.h)
     const int sig = cancelSignal();
     return fail(kExitInterrupted, std::string("interrupted") +
                                       (sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : "") +

@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/batch_stage.h"
+#include "eval/batch_stage.h"
 #include "app/cli.h"
 #include "app/commands.h"
-#include "app/controller_tuner.h"
+#include "eval/controller_tuner.h"
 #include "app/exit_codes.h"
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/aircraft_loader.h"
 
 namespace tiltwing {

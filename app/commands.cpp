@@ -5,9 +5,9 @@
 
 #include "app/cli.h"
 #include "app/exit_codes.h"
-#include "app/yaml_reader.h"
-#include "planner/atomic_file.h"
-#include "planner/cancellation.h"
+#include "eval/yaml_reader.h"
+#include "common/atomic_file.h"
+#include "common/cancellation.h"
 #include "planner/path.h"
 #include "planner/plan_csv.h"
 #include "planner/planner.h"

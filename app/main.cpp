@@ -9,7 +9,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 
 namespace {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <thread>
 
-#include "app/batch_runner.h"
-#include "app/batch_stage.h"
-#include "app/scenario.h"
+#include "eval/batch_runner.h"
+#include "eval/batch_stage.h"
+#include "eval/scenario.h"
 #include "sim/aircraft_loader.h"
 
 namespace tw = tiltwing;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/planner.h"
 #include "sim/aircraft_loader.h"
 

@@ -1,4 +1,4 @@
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>

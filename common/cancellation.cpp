@@ -1,4 +1,4 @@
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 
 #include <atomic>
 

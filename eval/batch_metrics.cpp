@@ -1,4 +1,4 @@
-#include "app/batch_metrics.h"
+#include "eval/batch_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_runner.h"
+#include "eval/batch_runner.h"
 
 namespace tiltwing {
 

@@ -1,4 +1,4 @@
-#include "app/batch_report.h"
+#include "eval/batch_report.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <map>
 
-#include "app/batch_metrics.h"
-#include "app/sim_stage.h"
-#include "app/summary.h"
-#include "planner/atomic_file.h"
+#include "eval/batch_metrics.h"
+#include "eval/sim_stage.h"
+#include "eval/summary.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/batch_runner.h"
-#include "app/checks.h"
-#include "app/scenario.h"
+#include "eval/batch_runner.h"
+#include "eval/checks.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 

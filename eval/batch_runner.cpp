@@ -1,4 +1,4 @@
-#include "app/batch_runner.h"
+#include "eval/batch_runner.h"
 
 #include <atomic>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "sim/aero_callback.h"
 #include "sim/model_perturbation.h"
 #include "sim/mujoco_messages.h"

@@ -9,7 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "app/batch_sampler.h"
+#include "eval/batch_sampler.h"
 #include "planner/aircraft_params.h"
 #include "sim/simulator.h"
 #include "sim/tube_excursion.h"

@@ -1,4 +1,4 @@
-#include "app/batch_sampler.h"
+#include "eval/batch_sampler.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "app/batch_settings.h"
+#include "eval/batch_settings.h"
 #include "sim/model_perturbation.h"
 #include "sim/wind.h"
 

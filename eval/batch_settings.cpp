@@ -1,4 +1,4 @@
-#include "app/batch_settings.h"
+#include "eval/batch_settings.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // Settings of `tiltwing batch` and `tiltwing tune` (scenario sections `batch` and `tune`,
-// app/scenario_batch.cpp): the distributions a Monte Carlo campaign draws its samples from.
+// eval/scenario_batch.cpp): the distributions a Monte Carlo campaign draws its samples from.
 #pragma once
 
 #include <cstdint>
@@ -70,7 +70,7 @@ struct BatchSettings {
   double trace_hz = 10;                       // altitude traces kept for the overlay figure [Hz]
 };
 
-/// Section `tune`: tuning the tvlqr weights (app/controller_tuner.h).
+/// Section `tune`: tuning the tvlqr weights (eval/controller_tuner.h).
 struct TuneSettings {
   long samples = 16;                          // gust samples of the objective (common random numbers);
                                               // 8 over-fitted forward_gusts (docs/evaluation.md)
@@ -82,7 +82,7 @@ struct TuneSettings {
   std::vector<std::string> weights = {"along_m", "cross_m", "speed_mps", "normal_speed_mps",
                                       "iw_deg", "iw_rate_dps", "thrust_N", "torque_Nm"};  // tuned ones
   std::map<std::string, double> cost = {      // cost = mean over samples of sum (metric / scale)^2,
-                                              // metrics of app/batch_metrics.h (magnitudes)
+                                              // metrics of eval/batch_metrics.h (magnitudes)
       {"max_alt_dev_m", 2}, {"rms_path_dev_m", 1}, {"max_speed_err_mps", 1}, {"final_speed_err_mps", 0.5}};
   double failure_cost = 100;                  // added for a sample whose simulation does not finish
 };

@@ -1,13 +1,12 @@
-#include "app/batch_stage.h"
+#include "eval/batch_stage.h"
 
 #include <filesystem>
 #include <iostream>
 #include <set>
 
-#include "app/cli.h"
-#include "app/plan_stage.h"
-#include "app/sim_stage.h"
-#include "app/summary.h"
+#include "eval/plan_stage.h"
+#include "eval/sim_stage.h"
+#include "eval/summary.h"
 #include "planner/plan_csv.h"
 
 namespace tiltwing {
@@ -33,26 +32,6 @@ std::optional<NominalPlan> nominalPlan(const Scenario& sc, const AircraftParams&
   p.planner = plannerSummary(r, sc);
   p.source = "planned";
   return p;
-}
-
-std::vector<ControllerType> parseControllerList(const std::string& list, const std::string& option) {
-  std::vector<ControllerType> out;
-  std::set<std::string> seen;
-  size_t start = 0;
-  while (start <= list.size()) {
-    const size_t comma = list.find(',', start);
-    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    ControllerType t;
-    if (!parseControllerType(name, &t)) {
-      throw UsageError("option " + option + ": unknown controller '" + name + "' (expected a comma-separated list of: "
-                       "open_loop, tvlqr)");
-    }
-    if (!seen.insert(name).second) throw UsageError("option " + option + ": controller '" + name + "' given twice");
-    out.push_back(t);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 std::vector<ControllerType> batchControllers(const Scenario& sc, const std::vector<ControllerType>& cli) {

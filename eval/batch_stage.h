@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/batch_sampler.h"
-#include "app/scenario.h"
+#include "eval/batch_sampler.h"
+#include "eval/scenario.h"
 #include "planner/plan.h"
 #include "sim/simulator.h"
 
@@ -27,9 +27,6 @@ struct NominalPlan {
 /// folder's summary.json. Returns nothing, after printing why, if planning failed (exit code 3);
 /// a bad plan file throws PlanFileError (exit code 2).
 std::optional<NominalPlan> nominalPlan(const Scenario& sc, const AircraftParams& params, const std::string& plan_file);
-
-/// Parses "open_loop,tvlqr"; throws UsageError naming `option` for an unknown or repeated name.
-std::vector<ControllerType> parseControllerList(const std::string& list, const std::string& option);
 
 /// The controllers of a batch: `cli` if given, else the batch section's, else the scenario's own.
 std::vector<ControllerType> batchControllers(const Scenario& sc, const std::vector<ControllerType>& cli);

@@ -1,11 +1,11 @@
-#include "app/checks.h"
+#include "eval/checks.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 
-#include "app/yaml_reader.h"
+#include "eval/yaml_reader.h"
 
 namespace tiltwing {
 
@@ -38,7 +38,7 @@ const nlohmann::json* lookup(const nlohmann::json& root, const std::string& path
   return j;
 }
 
-// summaries write non-finite numbers as null (app/summary.h), so null marks a number too
+// summaries write non-finite numbers as null (eval/summary.h), so null marks a number too
 bool isMetric(const nlohmann::json& j) { return j.is_number() || j.is_null(); }
 
 void collect(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>* out) {

@@ -29,7 +29,7 @@ struct CheckResult {
   std::string message;          // e.g. "7.31 > 5" or "no value (the metric is not finite)"
 };
 
-/// Parses one check; `schema` is a summary with every metric present (app/scenario_render.cpp makes it
+/// Parses one check; `schema` is a summary with every metric present (eval/scenario_render.cpp makes it
 /// with the functions that write summary.json).
 /// Throws ScenarioError naming `where` and `key` (e.g. "checks[2]") for bad syntax or an unknown metric.
 Check parseCheck(const std::string& text, const std::string& where, const std::string& key,

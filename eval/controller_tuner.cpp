@@ -1,11 +1,11 @@
-#include "app/controller_tuner.h"
+#include "eval/controller_tuner.h"
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
-#include "app/batch_metrics.h"
-#include "app/batch_stage.h"
+#include "eval/batch_metrics.h"
+#include "eval/batch_stage.h"
 
 namespace tiltwing {
 

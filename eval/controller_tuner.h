@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "app/batch_runner.h"
-#include "app/batch_settings.h"
-#include "app/derivative_free.h"
-#include "app/scenario.h"
+#include "eval/batch_runner.h"
+#include "eval/batch_settings.h"
+#include "eval/derivative_free.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 

@@ -1,4 +1,4 @@
-#include "app/derivative_free.h"
+#include "eval/derivative_free.h"
 
 #include <cmath>
 #include <exception>

@@ -1,9 +1,9 @@
-#include "app/junit_report.h"
+#include "eval/junit_report.h"
 
 #include <cstdio>
 #include <ctime>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/checks.h"
+#include "eval/checks.h"
 
 namespace tiltwing {
 

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/aircraft_params.h"
 #include "planner/planner.h"
 

@@ -1,4 +1,4 @@
-// What `tiltwing run` renders: the scenario's `render:` section (app/scenario_render.cpp) with the
+// What `tiltwing run` renders: the scenario's `render:` section (eval/scenario_render.cpp) with the
 // command line's overrides on top.
 #pragma once
 

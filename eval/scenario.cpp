@@ -1,4 +1,4 @@
-#include "app/scenario.h"
+#include "eval/scenario.h"
 
 #include <cmath>
 #include <filesystem>

@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "app/batch_settings.h"
-#include "app/checks.h"
-#include "app/render_settings.h"
-#include "app/yaml_reader.h"
+#include "eval/batch_settings.h"
+#include "eval/checks.h"
+#include "eval/render_settings.h"
+#include "eval/yaml_reader.h"
 #include "planner/path.h"
 #include "planner/planner.h"
 #include "sim/simulator.h"
@@ -30,25 +30,25 @@ struct Scenario {
   BoundaryConditions boundary;
   PlannerSettings planner;
   OutputSettings output;
-  SimSettings sim;                 // section `sim` (app/scenario_sim.cpp)
+  SimSettings sim;                 // section `sim` (eval/scenario_sim.cpp)
   ControllerSettings controller;   // section `controller`
   WindSettings wind;               // section `wind`
-  RenderSettings render;           // section `render` (app/scenario_render.cpp)
-  std::vector<Check> checks;       // section `checks` (app/scenario_render.cpp, app/checks.h)
-  BatchSettings batch;             // section `batch` (app/scenario_batch.cpp)
-  TuneSettings tune;               // section `tune` (app/scenario_batch.cpp)
+  RenderSettings render;           // section `render` (eval/scenario_render.cpp)
+  std::vector<Check> checks;       // section `checks` (eval/scenario_render.cpp, eval/checks.h)
+  BatchSettings batch;             // section `batch` (eval/scenario_batch.cpp)
+  TuneSettings tune;               // section `tune` (eval/scenario_batch.cpp)
   std::vector<std::string> includes;  // files merged by `include` (sections only; yaml_reader.h)
 };
 
-/// Reads the simulator's sections `sim`, `controller` and `wind` into `sc` (app/scenario_sim.cpp).
+/// Reads the simulator's sections `sim`, `controller` and `wind` into `sc` (eval/scenario_sim.cpp).
 void parseSimSections(YamlMap& root, Scenario* sc);
 
-/// Reads the sections only `tiltwing run` uses, `render` and `checks`, into `sc` (app/scenario_render.cpp);
+/// Reads the sections only `tiltwing run` uses, `render` and `checks`, into `sc` (eval/scenario_render.cpp);
 /// call after the planner's and simulator's sections, which the checks' metrics depend on.
 void parseRunSections(YamlMap& root, Scenario* sc);
 
 /// Reads the sections of `tiltwing batch` and `tiltwing tune`, `batch` and `tune`, into `sc`
-/// (app/scenario_batch.cpp); call after the simulator's sections, whose wind the batch varies.
+/// (eval/scenario_batch.cpp); call after the simulator's sections, whose wind the batch varies.
 void parseBatchSections(YamlMap& root, Scenario* sc);
 
 /// Reads and validates a scenario file; throws ScenarioError naming the file, line and key.

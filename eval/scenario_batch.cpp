@@ -14,8 +14,8 @@
 #include <set>
 #include <string>
 
-#include "app/batch_metrics.h"
-#include "app/scenario.h"
+#include "eval/batch_metrics.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 

@@ -6,15 +6,15 @@
 //             progress, threaded_encode, title, figure_size: [w, h],
 //             scenery: {path, tube, trail, thrust_arrow, markers, tube_exaggeration, thrust_m_per_kN,
 //                       marker_spacing_m, altitude_spacing_m}}
-//   checks:  a list of strings "METRIC OP NUMBER" (app/checks.h), e.g. - max_alt_dev_m <= 5
+//   checks:  a list of strings "METRIC OP NUMBER" (eval/checks.h), e.g. - max_alt_dev_m <= 5
 #include <cmath>
 #include <cstring>
 #include <optional>
 #include <string>
 
-#include "app/plan_stage.h"
-#include "app/scenario.h"
-#include "app/sim_stage.h"
+#include "eval/plan_stage.h"
+#include "eval/scenario.h"
+#include "eval/sim_stage.h"
 
 namespace tiltwing {
 

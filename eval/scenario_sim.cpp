@@ -14,7 +14,7 @@
 #include <set>
 #include <string>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/plan.h"
 #include "sim/simulator.h"
 

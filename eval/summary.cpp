@@ -1,9 +1,9 @@
-#include "app/summary.h"
+#include "eval/summary.h"
 
 #include <cmath>
 #include <fstream>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

@@ -1,4 +1,4 @@
-#include "app/yaml_reader.h"
+#include "eval/yaml_reader.h"
 
 #include <cmath>
 #include <filesystem>

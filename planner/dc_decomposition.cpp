@@ -6,7 +6,7 @@
 #include <string>
 
 #include "planner/aerodynamics.h"
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/polynomial.h"
 
 namespace tiltwing {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "planner/aerodynamics.h"
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/initial_guess.h"
 #include "planner/path_mesh.h"
 #include "planner/polynomial.h"

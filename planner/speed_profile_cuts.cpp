@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/speed_profile_internal.h"
 
 namespace tiltwing {

@@ -1,7 +1,7 @@
 // P1-dagger with the time weight as a convex NLP, solved by IPOPT (MUMPS) with exact derivatives.
 #include "planner/speed_profile_nlp.h"
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/ipopt_status.h"
 
 #include <IpIpoptApplication.hpp>

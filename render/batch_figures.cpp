@@ -5,7 +5,7 @@
 #include <cstring>
 #include <memory>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 #include "render/figure_canvas.h"
 #include "render/figure_style.h"
 

@@ -5,7 +5,7 @@
 
 #include <png.h>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

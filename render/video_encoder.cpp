@@ -14,7 +14,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

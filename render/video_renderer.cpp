@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "render/async_encoder.h"
 #include "render/fxaa.h"
 #include "render/frame_composer.h"

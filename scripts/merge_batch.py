@@ -24,7 +24,7 @@ MASK = (1 << 64) - 1
 
 
 def splitmix64(x):
-    """app/batch_sampler.cpp's splitmix64: increment, then the output mix."""
+    """eval/batch_sampler.cpp's splitmix64: increment, then the output mix."""
     z = (x + 0x9E3779B97F4A7C15) & MASK
     z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK
     z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace tiltwing {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "sim/aero_callback.h"
 #include "sim/aircraft_indices.h"
 #include "sim/aircraft_loader.h"

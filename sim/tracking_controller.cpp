@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "sim/aircraft_loader.h"
 
 namespace tiltwing {

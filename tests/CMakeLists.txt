@@ -12,6 +12,7 @@ target_include_directories(tiltwing_test_support INTERFACE ${PROJECT_SOURCE_DIR}
 
 add_subdirectory(planner)
 add_subdirectory(sim)
+add_subdirectory(eval)
 add_subdirectory(app)
 add_subdirectory(render)
 add_subdirectory(hardening)

@@ -1,12 +1,9 @@
-# libxml2 reads the JUnit reports back (scripts/install-deps.sh: libxml2-dev)
+# the command line end to end: tiltwing plan and run, their outputs and exit codes
 find_package(LibXml2 REQUIRED)
 
 add_executable(app_tests
-  checks_test.cpp
   cli_plan_test.cpp
   cli_run_test.cpp
-  plan_scenarios_test.cpp
-  scenario_test.cpp
 )
 target_link_libraries(app_tests PRIVATE tiltwing_app tiltwing_test_support GTest::gtest_main PkgConfig::LIBAV PNG::PNG
   LibXml2::LibXml2)
@@ -17,10 +14,3 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 
 # an OSMesa that cannot create a context, preloaded by cli_run_test.cpp to reach the GL failure path
 add_library(fake_osmesa_fail SHARED fake_osmesa_fail.cpp)
-
-# tiltwing batch and tune: sections, include, sampler, determinism, minimiser, tuning
-add_executable(batch_tests batch_test.cpp)
-target_link_libraries(batch_tests PRIVATE tiltwing_app tiltwing_test_support GTest::gtest_main)
-target_compile_definitions(batch_tests PRIVATE ${TILTWING_TEST_DEFS})
-add_dependencies(batch_tests tiltwing)
-gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)

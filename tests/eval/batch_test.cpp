@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/batch_sampler.h"
-#include "app/derivative_free.h"
-#include "app/scenario.h"
+#include "eval/batch_sampler.h"
+#include "eval/derivative_free.h"
+#include "eval/scenario.h"
 #include "tests/support/cli_harness.h"
 
 namespace tiltwing {

@@ -7,9 +7,9 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
-#include "app/checks.h"
-#include "app/junit_report.h"
-#include "app/scenario.h"
+#include "eval/checks.h"
+#include "eval/junit_report.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 namespace {

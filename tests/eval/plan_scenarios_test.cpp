@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/planner.h"
 #include "planner/speed_profile.h"
 #include "sim/aircraft_loader.h"

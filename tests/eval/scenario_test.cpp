@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 
 namespace tiltwing {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <exception>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/plan_csv.h"
 
 namespace tiltwing {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scenario.h"
+#include "eval/scenario.h"
 #include "planner/plan_csv.h"
 #include "tests/fuzz/fuzz_inputs.h"
 #include "tests/support/cli_harness.h"

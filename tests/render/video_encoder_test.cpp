@@ -13,7 +13,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 }
 
-#include "planner/atomic_file.h"
+#include "common/atomic_file.h"
 #include "render/video_encoder.h"
 #include "tests/support/mp4_probe.h"
 

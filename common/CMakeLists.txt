@@ -1,0 +1,8 @@
+# common: infrastructure every module uses (all-or-nothing output files, cooperative cancellation,
+# string formatting). Depends on the standard library only.
+add_library(tiltwing_common
+  atomic_file.cpp
+  cancellation.cpp
+  format.cpp
+)
+target_include_directories(tiltwing_common PUBLIC ${PROJECT_SOURCE_DIR})
