@@ -1,7 +1,8 @@
 // The simulator's scenario sections. Every key is optional; the defaults are those of the settings
 // structs in sim/ (documented there and in scenarios/forward_gust.yaml):
 //
-//   sim:        {log_hz, timestep_s, extra_time_s, blend_speed_mps, max_airspeed_mps, max_deviation_m}
+//   sim:        {log_hz, timestep_s, extra_time_s, blend_speed_mps, max_airspeed_mps, max_deviation_m,
+//                alpha_e_min_dynamic_pressure_pa, final_speed_window_s}
 //   controller: {type: open_loop | tvlqr, rate_hz, linearise_every,
 //                weights: {along_m, cross_m, speed_mps, normal_speed_mps, iw_deg, iw_rate_dps,
 //                          theta_deg, theta_rate_dps, thrust_N, torque_Nm}}
@@ -27,6 +28,10 @@ void readSim(YamlMap m, SimSettings* s) {
   s->blend_speed_mps = m.number("blend_speed_mps", s->blend_speed_mps, 1e-6, 10);
   s->max_airspeed_mps = m.number("max_airspeed_mps", s->max_airspeed_mps, 1, 1e4);
   s->max_deviation_m = m.number("max_deviation_m", s->max_deviation_m, 1, 1e7);
+  // the judging of the tracking metrics (sim/tracking_metrics.h, docs/evaluation.md)
+  s->metrics.alpha_e_min_q_pa =
+      m.number("alpha_e_min_dynamic_pressure_pa", s->metrics.alpha_e_min_q_pa, 0, 1e5);
+  s->metrics.final_speed_window_s = m.number("final_speed_window_s", s->metrics.final_speed_window_s, 0, 60);
   m.finish();
 }
 

@@ -144,7 +144,10 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   j["rms_path_dev_m"] = jsonNumber(m.rms_path_dev_m);
   j["max_path_dev_m"] = jsonNumber(m.max_path_dev_m);
   j["max_speed_err_mps"] = jsonNumber(m.max_speed_err_mps);
+  j["max_ground_speed_err_mps"] = jsonNumber(m.max_ground_speed_err_mps);
   j["max_alpha_e_deg"] = jsonNumber(m.max_alpha_e_deg);
+  j["max_loaded_alpha_e_deg"] = jsonNumber(m.max_loaded_alpha_e_deg);
+  j["low_q_fraction"] = jsonNumber(m.low_q_fraction);
   j["max_theta_deg"] = jsonNumber(m.max_theta_deg);
   j["max_iw_err_deg"] = jsonNumber(m.max_iw_err_deg);
   j["tube_exit_fraction"] = jsonNumber(m.tube_exit_fraction);
@@ -153,6 +156,7 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   j["torque_saturation_fraction"] = jsonNumber(m.torque_saturation_fraction);
   j["energy_J"] = jsonNumber(m.energy_J);
   j["final_speed_err_mps"] = jsonNumber(m.final_speed_err_mps);
+  j["final_ground_speed_err_mps"] = jsonNumber(m.final_ground_speed_err_mps);
   j["final_alt_dev_m"] = jsonNumber(m.final_alt_dev_m);
   j["duration_s"] = jsonNumber(m.duration_s);
   j["steps"] = m.steps;
@@ -163,6 +167,8 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   j["plan_normal_residual_rms_g"] = jsonNumber(m.plan_normal_residual_rms_g);
   j["control_hz"] = jsonNumber(sc.controller.rate_hz);
   j["log_hz"] = jsonNumber(sc.sim.log_hz);
+  j["alpha_e_min_dynamic_pressure_pa"] = jsonNumber(sc.sim.metrics.alpha_e_min_q_pa);
+  j["final_speed_window_s"] = jsonNumber(sc.sim.metrics.final_speed_window_s);
   return j;
 }
 

@@ -273,7 +273,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
     }
   }
   fillTubeColumns(plan, &log);
-  res.metrics = computeTrackingMetrics(plan, log, 1.0 / s.log_hz, ticks, sat_t, sat_m, sat_any);
+  res.metrics = computeTrackingMetrics(plan, log, 1.0 / s.log_hz, ticks, sat_t, sat_m, sat_any, params, s.metrics);
   res.metrics.controller = toString(controller.settings().type);
   res.metrics.design_s = design.designSeconds();
   res.metrics.steps = steps;

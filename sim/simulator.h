@@ -50,6 +50,7 @@ struct SimSettings {
   double max_deviation_m = 5000;   // divergence guard on the distance from the reference position
   double initial_tilt_rate = NAN;  // d i_w/dt at the start [rad/s]; NaN: the slope of the plan's first
                                    // step (exactly Omega_0 in the planner's scheme (30)-(31))
+  MetricSettings metrics;          // how the tracking metrics judge the flight (sim/tracking_metrics.h)
 };
 
 /// Everything a simulation produced.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/aerodynamics.h"
+
 namespace tiltwing {
 
 namespace {
@@ -50,14 +52,28 @@ void fillTubeColumns(const Plan& plan, SimLog* log) {
   }
 }
 
+std::vector<double> groundSpeeds(const SimLog& log) {
+  const size_t n = log.size();
+  std::vector<double> vg(n, 0.0);
+  if (n < 2) return vg;
+  for (size_t i = 0; i < n; ++i) {
+    const size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? n - 1 : i + 1;
+    const double dt = log.t[b] - log.t[a];
+    vg[i] = dt > 0 ? std::hypot(log.x[b] - log.x[a], log.alt[b] - log.alt[a]) / dt : 0.0;
+  }
+  return vg;
+}
+
 TrackingMetrics computeTrackingMetrics(const Plan& plan, const SimLog& log, double log_dt, long ticks,
-                                       long thrust_sat, long torque_sat, long any_sat) {
+                                       long thrust_sat, long torque_sat, long any_sat,
+                                       const AircraftParams& params, const MetricSettings& ms) {
   TrackingMetrics r;
   const size_t n = log.size();
   if (n == 0) return r;
   const PlanTrack track(plan);
+  const std::vector<double> vg = groundSpeeds(log);
   double sum_alt2 = 0, sum_path2 = 0;
-  long exits = 0;
+  long exits = 0, low_q = 0;
   for (size_t i = 0; i < n; ++i) {
     const double da = log.alt[i] - log.alt_ref[i];
     r.max_alt_dev_m = std::max(r.max_alt_dev_m, std::abs(da));
@@ -66,7 +82,15 @@ TrackingMetrics computeTrackingMetrics(const Plan& plan, const SimLog& log, doub
     r.max_path_dev_m = std::max(r.max_path_dev_m, std::abs(dp));
     sum_path2 += dp * dp;
     r.max_speed_err_mps = std::max(r.max_speed_err_mps, std::abs(log.v[i] - log.v_ref[i]));
+    r.max_ground_speed_err_mps = std::max(r.max_ground_speed_err_mps, std::abs(vg[i] - log.v_ref[i]));
     r.max_alpha_e_deg = std::max(r.max_alpha_e_deg, std::abs(log.alpha_e[i]) * kDeg);
+    // the wake law of the simulator's aerodynamics (10): q_e = rho V_e^2 / 2 = rho V^2 / 2 + T / (A n)
+    const double ve = wingForces(params, log.v[i], log.alpha[i], log.thrust[i]).ve;
+    if (0.5 * params.rho * ve * ve >= ms.alpha_e_min_q_pa) {
+      r.max_loaded_alpha_e_deg = std::max(r.max_loaded_alpha_e_deg, std::abs(log.alpha_e[i]) * kDeg);
+    } else {
+      ++low_q;
+    }
     r.max_theta_deg = std::max(r.max_theta_deg, std::abs(log.theta[i]) * kDeg);
     r.max_iw_err_deg = std::max(r.max_iw_err_deg, std::abs(log.iw[i] - log.iw_ref[i]) * kDeg);
     if (log.gamma[i] < log.gamma_lo[i] || log.gamma[i] > log.gamma_hi[i]) ++exits;
@@ -76,12 +100,22 @@ TrackingMetrics computeTrackingMetrics(const Plan& plan, const SimLog& log, doub
   r.rms_alt_dev_m = std::sqrt(sum_alt2 / n);
   r.rms_path_dev_m = std::sqrt(sum_path2 / n);
   r.tube_exit_fraction = static_cast<double>(exits) / n;
+  r.low_q_fraction = static_cast<double>(low_q) / n;
   if (ticks > 0) {
     r.saturation_fraction = static_cast<double>(any_sat) / ticks;
     r.thrust_saturation_fraction = static_cast<double>(thrust_sat) / ticks;
     r.torque_saturation_fraction = static_cast<double>(torque_sat) / ticks;
   }
   r.final_speed_err_mps = log.v[n - 1] - plan.v.back();
+  // mean ground speed over the rows of the last window (at least the last row)
+  const double t_from = log.t[n - 1] - ms.final_speed_window_s;
+  double sum_vg = 0;
+  size_t rows = 0;
+  for (size_t i = n; i-- > 0 && (rows == 0 || log.t[i] >= t_from - 1e-9 * log_dt);) {
+    sum_vg += vg[i];
+    ++rows;
+  }
+  r.final_ground_speed_err_mps = sum_vg / static_cast<double>(rows) - plan.v.back();
   r.final_alt_dev_m = log.alt[n - 1] - log.alt_ref[n - 1];
   r.duration_s = log.t[n - 1] - log.t[0];
   return r;

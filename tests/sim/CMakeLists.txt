@@ -8,6 +8,7 @@ add_executable(sim_tests
   physics_check_test.cpp
   physics_residuals.cpp
   simulator_test.cpp
+  tracking_metrics_test.cpp
   wind_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE tiltwing_sim tiltwing_test_support GTest::gtest_main)

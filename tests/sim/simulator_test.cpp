@@ -148,6 +148,33 @@ TEST_F(SimulatorTest, SameSeedGivesIdenticalSimCsv) {
   EXPECT_GT(wmax, 0.5);
 }
 
+TEST_F(SimulatorTest, TrackingGroundSpeedIsTheAirVelocityPlusTheWind) {
+  // in turbulence and a steady headwind, the ground speed the metrics take from the logged positions
+  // is the logged air-relative velocity V (cos gamma, sin gamma) plus the logged wind
+  const Plan plan = ref::integratedPlan(0.5, 20, 15, 2, 0.05);
+  WindSettings w;
+  w.constant_mps[0] = -4;
+  w.dryden.enabled = true;
+  w.dryden.w20_mps = 15.4;
+  w.dryden.seed = 3;
+  const SimResult r = run(plan, ControllerType::Tvlqr, w);
+  ASSERT_EQ(r.status, SimStatus::Ok) << r.message;
+  const SimLog& l = r.log;
+  const std::vector<double> vg = groundSpeeds(l);
+  double worst = 0, air_gap = 0;
+  for (size_t i = 1; i + 1 < l.size(); ++i) {
+    const double gx = l.v[i] * std::cos(l.gamma[i]) + l.wind_x[i], gz = l.v[i] * std::sin(l.gamma[i]) + l.wind_z[i];
+    worst = std::max(worst, std::abs(vg[i] - std::hypot(gx, gz)));
+    air_gap = std::max(air_gap, std::abs(vg[i] - l.v[i]));
+  }
+  std::printf("ground speed: max |differenced - (air + wind)| %.2e m/s; max |V_g - V| %.2f m/s\n", worst, air_gap);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_GT(air_gap, 3);  // the headwind alone is 4 m/s
+  // the metrics: the air-relative error carries the headwind, the ground one does not
+  EXPECT_GT(r.metrics.max_speed_err_mps, 3);
+  EXPECT_LT(r.metrics.max_ground_speed_err_mps, r.metrics.max_speed_err_mps - 1);
+}
+
 TEST_F(SimulatorTest, SimCsvHasTheIssueColumnsAndRoundTrips) {
   const Plan plan = ref::trimPlan(0.5, 1, 0.1);
   const SimResult r = run(plan, ControllerType::OpenLoop);
