@@ -8,6 +8,7 @@ add_library(tiltwing_planner
   path_mesh.cpp
   plan_csv.cpp
   planner.cpp
+  planner_steps.cpp
   polynomial.cpp
   refinement.cpp
   refinement_nlp.cpp

@@ -2,6 +2,7 @@ add_executable(planner_tests
   aerodynamics_test.cpp
   dc_decomposition_test.cpp
   path_test.cpp
+  planner_steps_test.cpp
   refinement_test.cpp
   tube_program_test.cpp
   speed_profile_test.cpp
