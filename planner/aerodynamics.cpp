@@ -18,7 +18,7 @@ WingForces wingForces(const AircraftParams& p, double v, double alpha, double th
   // (9): the wake turns the flow; the ratio is clamped only against rounding.
   const double s = std::clamp(v / w.ve * std::sin(alpha), -1.0, 1.0);
   w.alpha_e = std::asin(s);
-  const double ae = w.alpha_e * kRadToDeg;  // the slopes are per degree (NOTES.md)
+  const double ae = w.alpha_e * kRadToDeg;  // the slopes are per degree (docs/paper-notes.md)
   const double q = 0.5 * p.rho * p.wing_area * ve2;
   w.lift = q * (p.b1 * ae + p.b0);
   w.drag = q * (p.a2 * ae * ae + p.a1 * ae + p.a0);

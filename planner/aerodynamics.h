@@ -26,7 +26,7 @@ double thrustFromTau(const AircraftParams& p, double tau, double alpha);
 /// Virtual input tau = T (cos a + lambda sin a - kappa), eq (18).
 double tauFromThrust(const AircraftParams& p, double thrust, double alpha);
 
-/// Normal-force function of (22) with the exact elimination of T (NOTES.md):
+/// Normal-force function of (22) with the exact elimination of T (docs/paper-notes.md):
 /// f(alpha, E, tau) = T sin a + L, with T = T(tau, alpha) also in the wake term. [N]
 double normalForce(const AircraftParams& p, double alpha, double energy, double tau);
 

@@ -24,7 +24,7 @@ Eigen::MatrixXd gramMatrix(const Eigen::VectorXd& p) {
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; j <= n; ++j) {
       const int s = i + j;
-      // number of pairs (a, b) in [0, n]^2 with a + b = s (NOTES.md reading of (28))
+      // number of pairs (a, b) in [0, n]^2 with a + b = s (docs/paper-notes.md reading of (28))
       const int count = s <= n ? s + 1 : 2 * n + 1 - s;
       g(i, j) = p[s] / count;
     }

@@ -14,14 +14,14 @@ namespace tiltwing {
 
 /// Settings of the DC step (scenario section `dc`).
 struct DcSettings {
-  int degree = 12;                    // 2n: degree of the fit of f_k (paper 26; NOTES.md: 12 limits curvature inflation)
+  int degree = 12;                    // 2n: degree of the fit of f_k (paper 26; docs/paper-notes.md: 12 limits curvature inflation)
   double alpha_lo = -30 * M_PI / 180; // fit range of alpha [rad]; must avoid the poles of T(tau, alpha)
   double alpha_hi = 80 * M_PI / 180;
   int fit_samples = 241;              // samples of f on the fit range
   int grid_speed = 32;                // lookup table nodes in V (or E)
   int grid_tau = 32;                  // lookup table nodes in tau
   enum class Weights { Speed, Energy };
-  Weights weights = Weights::Speed;   // bilinear weights linear in V = sqrt(E) (NOTES.md) or in E (paper)
+  Weights weights = Weights::Speed;   // bilinear weights linear in V = sqrt(E) (docs/paper-notes.md) or in E (paper)
   enum class Mode { Table, PerStep };
   Mode mode = Mode::Table;            // Table: paper's lookup; PerStep: split at each (E_k, tau_k) (improvement)
 };

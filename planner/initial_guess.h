@@ -1,4 +1,4 @@
-// Initial feasible guess for P2-double-dagger (NOTES.md): trim alpha per step, a torque sequence that
+// Initial feasible guess for P2-double-dagger (docs/paper-notes.md): trim alpha per step, a torque sequence that
 // tracks the trim tiltwing angle within the torque limits, and a simulation of (29)-(31).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The path mesh: uniform by default, graded where the speed is low (NOTES.md: low-speed stiffness).
+// The path mesh: uniform by default, graded where the speed is low (docs/paper-notes.md: low-speed stiffness).
 #pragma once
 
 #include <functional>

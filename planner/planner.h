@@ -37,10 +37,10 @@ struct BoundaryConditions {
 struct MeshSettings {
   long steps = 1000;               // N of the uniform mesh (ignored if step_m > 0)
   double step_m = 0;               // uniform step [m]; 0: length / steps
-  bool graded = true;              // refine where the P1 speed is low (NOTES.md: low-speed stiffness)
-  double grade_factor = 0.5;       // c in delta_k <= c m E_k / |f'_k| (NOTES.md: the stiffness of the gamma step)
+  bool graded = true;              // refine where the P1 speed is low (docs/paper-notes.md: low-speed stiffness)
+  double grade_factor = 0.5;       // c in delta_k <= c m E_k / |f'_k| (docs/paper-notes.md: the stiffness of the gamma step)
   double grade_energy_factor = 0.05;  // c_E in delta_k <= c_E E_k / a_max: |Delta E / E| <= 2 c_E per step keeps
-                                   // the O((Delta E / E)^2) error of (31) small (NOTES.md used 0.5)
+                                   // the O((Delta E / E)^2) error of (31) small (docs/paper-notes.md used 0.5)
   long max_points = 200000;        // guard against a runaway graded mesh
 };
 
@@ -50,7 +50,7 @@ struct LoopSettings {
   int inner_max_iter = 3;          // P2-double-dagger iterations per outer iteration (paper: 3)
   double eps_outer = 1 * M_PI / 180;    // epsilon of the outer test max|gamma* - gamma| [rad]
   double eps_tube = 1e-4 * M_PI / 180;  // inner loop stops when the tube width is below this [rad]
-  bool fix_initial_trim = true;    // fix tau_0, tau_1 in P1 to the trim at alpha_0 (NOTES.md)
+  bool fix_initial_trim = true;    // fix tau_0, tau_1 in P1 to the trim at alpha_0 (docs/paper-notes.md)
   bool update_energy = false;      // update E with (39) between P2 iterations (paper); off: keep P1s E (see docs)
   double lqr_q_iw = 1.0;           // initial-guess tilt tracker: weight on (i_w error / 1 deg)^2
   double lqr_q_rate = 1.0;         //   and on (tilt-rate error / 1 deg/s)^2, against (M / M_bar)^2

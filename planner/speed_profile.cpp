@@ -178,13 +178,13 @@ Data buildData(const AircraftParams& p, const SpeedProfileProblem& prob, const S
     const int k = prob.fixed_tau_index[i];
     d.tau_lo[k] = d.tau_hi[k] = prob.fixed_tau_value[i];
   }
-  // NOTES.md: E_k >= V_min^2 on the interior points only; E_0 and E_N are fixed.
+  // docs/paper-notes.md: E_k >= V_min^2 on the interior points only; E_0 and E_N are fixed.
   d.e_lo.assign(n + 1, s.v_min * s.v_min);
   d.e_hi.assign(n + 1, p.speed_max * p.speed_max);
   d.e_lo[0] = d.e_hi[0] = prob.e0;
   d.e_lo[n] = d.e_hi[n] = prob.ef;
   // tau coefficients delta_k / P_bar are ~1e-6; GLPK's reduced-cost tolerance would then treat every
-  // vertex as optimal (NOTES.md), so backends minimise (P_bar / delta_max) * objective.
+  // vertex as optimal (docs/paper-notes.md), so backends minimise (P_bar / delta_max) * objective.
   d.obj_scale = d.power_max / dmax;
   return d;
 }

@@ -12,7 +12,7 @@ namespace tiltwing {
 
 /// Settings of P1 (scenario section `p1`).
 struct SpeedProfileSettings {
-  double v_min = 0.5;           // E_k >= V_min^2 (NOTES.md: without it E reaches 0 and t is infinite) [m/s]
+  double v_min = 0.5;           // E_k >= V_min^2 (docs/paper-notes.md: without it E reaches 0 and t is infinite) [m/s]
   double time_weight = 0.05;    // w_t: adds w_t * sum delta_k / sqrt(E_k) to the cost [1/s]
   double drag_device = 0.0;     // d: high-drag device, added to c(gamma*') [N/(m/s)^2]
   enum class Solver { Auto, Clp, Glpk, Ipopt, CuttingPlane };
@@ -30,7 +30,7 @@ struct SpeedProfileProblem {
   std::vector<double> gamma;       // (N) gamma*_k [rad]
   std::vector<double> gamma_rate;  // (N) gamma*'_k [rad/m]
   double e0 = 0.25, ef = 1600;     // E_0 = V0^2, E_N = Vf^2 [m^2/s^2]
-  std::vector<int> fixed_tau_index;     // steps whose tau is fixed (initial trim, NOTES.md)
+  std::vector<int> fixed_tau_index;     // steps whose tau is fixed (initial trim, docs/paper-notes.md)
   std::vector<double> fixed_tau_value;  // their values [N]
   std::vector<double> accel_lo, accel_hi;  // (N or empty) per-step acceleration limits, tightening the aircraft's [m/s^2]
 };

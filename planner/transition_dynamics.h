@@ -25,7 +25,7 @@ double gammaStep(const AircraftParams& p, double gamma, double delta, double ene
 double energyStep(const AircraftParams& p, double energy, double delta, double thrust, double alpha, double gamma);
 
 /// Per-step gain of the explicit gamma update, 1 - delta f'(alpha) / (m E): |gain| > 1 is the
-/// low-speed stiffness of NOTES.md.
+/// low-speed stiffness of docs/paper-notes.md.
 double gammaStepGain(const AircraftParams& p, double delta, double energy, double normal_force_slope);
 
 }  // namespace tiltwing

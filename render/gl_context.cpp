@@ -16,7 +16,7 @@ struct GlContext::Impl {
 namespace {
 
 std::string glString(GLenum name) {
-  // gotcha 7: resolve glGetString through OSMesa rather than a libGL that may not be loaded
+  // resolve glGetString through OSMesa rather than a libGL that may not be loaded
   using GetString = const GLubyte* (*)(GLenum);
   auto fn = reinterpret_cast<GetString>(OSMesaGetProcAddress("glGetString"));
   if (!fn) return "unknown";

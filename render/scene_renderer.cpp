@@ -33,7 +33,7 @@ SceneRenderer::SceneRenderer(const GlContext&, const mjModel* model, const Scene
   qpitch_ = qposOf(model_.get(), "pitch");
   qtilt_ = qposOf(model_.get(), "tilt");
 
-  // gotcha 5: the off-screen buffer takes its size from the model, and must be set before mjr_makeContext
+  // the off-screen buffer takes its size from the model, and must be set before mjr_makeContext
   mjModel* m = model_.get();
   m->vis.global.offwidth = o.width;
   m->vis.global.offheight = o.height;
@@ -101,7 +101,7 @@ void SceneRenderer::readPixelsBottomUp(std::uint8_t* rgb) { mjr_readPixels(rgb, 
 
 void SceneRenderer::readPixels(std::uint8_t* rgb) {
   readPixelsBottomUp(rgb);
-  // gotcha 6: OpenGL's first row is the bottom one
+  // OpenGL's first row is the bottom one
   const size_t row = static_cast<size_t>(width_) * 3;
   for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
     std::uint8_t* a = rgb + row * top;

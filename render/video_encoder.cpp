@@ -4,7 +4,7 @@
 
 #include <unistd.h>
 
-// gotcha 8: the FFmpeg headers have no extern "C" guards
+// the FFmpeg headers have no extern "C" guards
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -72,7 +72,7 @@ struct VideoEncoder::Impl {
       rc = avcodec_receive_packet(codec.get(), packet.get());
       if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
       if (rc < 0) fail("encoding failed", rc);
-      // gotcha 9: without a duration the mp4 muxer drops the last frame's time and ffprobe counts one less
+      // without a duration the mp4 muxer drops the last frame's time and ffprobe counts one less
       if (packet->duration == 0) packet->duration = 1;
       av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
       packet->stream_index = stream->index;

@@ -20,9 +20,9 @@ path:
 
 mesh:
   steps: 1000              # N of the uniform mesh
-  graded: true             # refine where m E / |f'| is small: the low-speed stiffness of NOTES.md
-  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (NOTES.md)
-  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (NOTES.md: 0.5)
+  graded: true             # refine where m E / |f'| is small: the low-speed stiffness of docs/paper-notes.md
+  grade_factor: 0.5        # delta_k <= 0.5 m E_k / |f'_k| (docs/paper-notes.md)
+  grade_energy_factor: 0.05  # and delta_k <= 0.05 E_k / a_max: |Delta E/E| <= 10% per step (docs/paper-notes.md: 0.5)
 
 boundary:                  # Table II, forward
   V0_mps: 0.5
@@ -32,23 +32,23 @@ boundary:                  # Table II, forward
   gamma0_deg: 0
 
 p1:
-  V_min_mps: 0.5           # E_k >= V_min^2; without it the LP optimum stops the aircraft (NOTES.md)
-  time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (NOTES.md)
+  V_min_mps: 0.5           # E_k >= V_min^2; without it the LP optimum stops the aircraft (docs/paper-notes.md)
+  time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
-  fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (NOTES.md, "Initial trim")
+  fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
   start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
-  degree: 12               # 2n (the paper's 26 inflates curvature; NOTES.md)
+  degree: 12               # 2n (the paper's 26 inflates curvature; docs/paper-notes.md)
   alpha_fit_deg: [-30, 80] # inside the poles of T(tau, alpha) at -87.7 and 91.9 deg
   grid: [32, 32]           # lookup table nodes in V and tau
-  weights: speed           # bilinear weights linear in V = sqrt(E) (NOTES.md)
+  weights: speed           # bilinear weights linear in V = sqrt(E) (docs/paper-notes.md)
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
   alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
-  thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
 

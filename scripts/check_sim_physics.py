@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Physical check of a sim.csv (issue 3, acceptance 2).
+"""Physical check of a sim.csv: the logged motion against the equations of motion (1)-(3).
 
 Takes finite differences of the logged trajectory and compares them with the paper's equations of
 motion (1)-(3) applied to the logged states and inputs (Table I values; lift and drag (9)-(12)).

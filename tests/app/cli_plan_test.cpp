@@ -120,7 +120,7 @@ TEST_F(CliPlan, PathTooShortIsAPlanningFailureNamingTheLimit) {
 }
 
 TEST_F(CliPlan, LevelBackwardTransitionIsInfeasibleWithADiagnosis) {
-  // NOTES.md: on a level path with |alpha_e| <= 15 deg the wing cannot carry the weight below ~20 m/s
+  // docs/paper-notes.md: on a level path with |alpha_e| <= 15 deg the wing cannot carry the weight below ~20 m/s
   const CliResult r = run("plan " + scenario("  V0_mps: 40\n  Vf_mps: 0.1\n  iw0_deg: 0\n",
                                              "p1:\n  V_min_mps: 0.1\n  drag_device: 5\n  fix_initial_trim: false\n",
                                              "  type: level\n  length_m: 500\n") +

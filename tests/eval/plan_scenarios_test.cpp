@@ -1,4 +1,4 @@
-// Whole planner runs of the shipped scenarios, checked against the paper's claims as NOTES.md reads
+// Whole planner runs of the shipped scenarios, checked against the paper's claims as docs/paper-notes.md reads
 // them and against an independent evaluation of the equations of motion (tests/sim/paper_reference.h,
 // written from the paper and sharing no code with planner/).
 #include <cmath>
@@ -114,7 +114,7 @@ TEST(PlanScenarios, PaperForwardMeetsBoundaryConditionsAndLimits) {
 
 TEST(PlanScenarios, PaperForwardSatisfiesTheEquationsOfMotionAsItsP1Assumes) {
   // (2) and (3) hold; (1) holds with P1's assumptions (gamma = gamma*, linear drag) but not with the
-  // flown gamma: P1's speed assumes level flight while the faithful plan climbs 34 m (NOTES.md).
+  // flown gamma: P1's speed assumes level flight while the faithful plan climbs 34 m (docs/paper-notes.md).
   // This is the method's limitation when gamma leaves gamma*, not a numerical error.
   const PlannedRun& r = planned("paper_forward");
   const EomResidual e = eomResidual(r.res.plan);
@@ -148,9 +148,9 @@ TEST(PlanScenarios, PaperForwardP1MatchesAnIndependentSolve) {
   ASSERT_TRUE(usable(cp.status)) << cp.message;
   EXPECT_NEAR(r.res.p1_objective, cp.objective, 0.01 * cp.objective);
   EXPECT_NEAR(r.res.p1_objective, cp.objective, 1e-6 * cp.objective);
-  // NOTES.md's uniform-mesh value without the trim is 3.108358; the graded mesh shortens the first
+  // docs/paper-notes.md's uniform-mesh value without the trim is 3.108358; the graded mesh shortens the first
   // step's time (0.5 m at 0.5 m/s counts 1 s on the uniform mesh), which costs w_t x 0.6 s less
-  std::printf("paper_forward P1: %.6f here, %.6f cutting plane, NOTES 3.108358 (uniform, no trim)\n",
+  std::printf("paper_forward P1: %.6f here, %.6f cutting plane, paper-notes 3.108358 (uniform, no trim)\n",
               r.res.p1_objective, cp.objective);
 }
 
@@ -165,7 +165,7 @@ TEST(PlanScenarios, PaperForwardTubeConvergesAndContainsTheTrajectory) {
 }
 
 TEST(PlanScenarios, PaperForwardReproducesTheReferenceClimb) {
-  // NOTES.md: the mesh-converged faithful plan climbs 33.4-34.1 m because P1 commands 0.3 g at once
+  // docs/paper-notes.md: the mesh-converged faithful plan climbs 33.4-34.1 m because P1 commands 0.3 g at once
   // while the tilt torque limit holds i_w near 75 deg; the paper's "about 4 m" is not reproducible with
   // faithful settings (docs/planner.md). This checks that we reproduce the reference, not the paper.
   const PlannedRun& r = planned("paper_forward");
@@ -173,7 +173,7 @@ TEST(PlanScenarios, PaperForwardReproducesTheReferenceClimb) {
   EXPECT_GT(r.res.alt_gain, 30);
   EXPECT_LT(r.res.alt_gain, 38);
   EXPECT_LT(r.res.alt_drop, 1);
-  EXPECT_NEAR(r.res.max_thrust, 8544, 50);  // NOTES.md: max T 8,544 N with the thrust limit imposed
+  EXPECT_NEAR(r.res.max_thrust, 8544, 50);  // docs/paper-notes.md: max T 8,544 N with the thrust limit imposed
 }
 
 TEST(PlanScenarios, ForwardIsNearLevelWithTheTiltAwareStart) {
@@ -211,7 +211,7 @@ TEST(PlanScenarios, PaperBackwardConvergesWithItsClimb) {
   // (31)'s first-order factor 1 - Delta E / (2 E) errs by O((Delta E / E)^2) per step, which the 4 ms
   // steps near 0.1 m/s turn into a large J di_w''/dt - M; backward.yaml's exact step removes it (below)
   EXPECT_LT(e.m3, 1.0);
-  // NOTES.md best run: 180.7 m; the paper: about 200 m
+  // docs/paper-notes.md best run: 180.7 m; the paper: about 200 m
   EXPECT_GT(pl.alt[n] - pl.alt[0], 150);
   EXPECT_LT(pl.alt[n] - pl.alt[0], 230);
   EXPECT_LE(r.res.max_gamma_dev, r.sc.planner.loop.eps_outer);

@@ -1,4 +1,4 @@
-// The hardening cases of issue 6 through the binary: each bad input or fault gives a message naming
+// The hardening cases through the binary: each bad input or fault gives a message naming
 // its cause and its documented exit code, and leaves complete files or none (docs/hardening.md has
 // the table). Also SIGINT (exit 130, no partial file) and byte-identical reruns.
 #include <sys/mount.h>

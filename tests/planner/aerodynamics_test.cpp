@@ -33,13 +33,13 @@ TEST(Aerodynamics, MatchesHandComputedValues) {
 
 TEST(Aerodynamics, DerivedConstantsMatchNotes) {
   const AircraftParams p;
-  EXPECT_NEAR(p.lambda(), 0.03636, 1e-5);   // NOTES.md: lambda = 0.03636
-  EXPECT_NEAR(p.s_star(), 0.789, 5e-4);     // NOTES.md: S* = 0.789
+  EXPECT_NEAR(p.lambda(), 0.03636, 1e-5);   // docs/paper-notes.md: lambda = 0.03636
+  EXPECT_NEAR(p.s_star(), 0.789, 5e-4);     // docs/paper-notes.md: S* = 0.789
   EXPECT_NEAR(p.kappa(), 0.0034423386, 1e-9);
 }
 
 TEST(Aerodynamics, ExactEliminationHoldsHoverAtInitialTrim) {
-  // NOTES.md: the trim tau at alpha = 75 deg, V = 0.5 m/s is 1539.6 N; f then carries the weight
+  // docs/paper-notes.md: the trim tau at alpha = 75 deg, V = 0.5 m/s is 1539.6 N; f then carries the weight
   const AircraftParams p;
   const double f = normalForce(p, 75 * kDeg, 0.25, 1539.6);
   EXPECT_NEAR(thrustFromTau(p, 1539.6, 75 * kDeg), 5299.804494, 1e-5);
@@ -56,7 +56,7 @@ TEST(Aerodynamics, TauAndThrustAreInverse) {
 }
 
 TEST(Aerodynamics, PolesOfThrustMatchNotes) {
-  // NOTES.md: the exact f has poles near alpha = 91.9 deg and -87.7 deg
+  // docs/paper-notes.md: the exact f has poles near alpha = 91.9 deg and -87.7 deg
   const AircraftParams p;
   double lo = 0, hi = 0;
   thrustPoles(p, &lo, &hi);

@@ -146,7 +146,7 @@ TEST(DcDecomposition, ClosedFormSdpMatchesCsdpAndOptimalityConditions) {
 
 TEST(DcDecomposition, SplitIsConvexAndReproducesF) {
   const AircraftParams params;
-  DcSettings s;  // degree 12 on [-30, 80] deg (NOTES.md)
+  DcSettings s;  // degree 12 on [-30, 80] deg (docs/paper-notes.md)
   DcDecomposition dc(params, s);
   double worst_fit = 0, worst_infl = 0;
   for (double v : {0.5, 2.0, 8.0, 20.0, 40.0}) {
@@ -165,7 +165,7 @@ TEST(DcDecomposition, SplitIsConvexAndReproducesF) {
       }
     }
   }
-  // NOTES.md: degree 12 over about [-30, 80] deg fits within 25 N with inflation of at most about 50
+  // docs/paper-notes.md: degree 12 over about [-30, 80] deg fits within 25 N with inflation of at most about 50
   EXPECT_LT(worst_fit, 30.0);
   EXPECT_LT(worst_infl, 80.0);
   std::printf("degree 12: worst fit %.3g N, worst curvature inflation %.3g\n", worst_fit, worst_infl);

@@ -1,5 +1,5 @@
 // P1-dagger (the speed profile): every backend against an analytic optimum, against each other, against
-// the numbers in NOTES.md, and the IPOPT callbacks against finite differences.
+// the numbers in docs/paper-notes.md, and the IPOPT callbacks against finite differences.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -34,7 +34,7 @@ SpeedProfileProblem levelProblem(int n, double length, double v0, double vf) {
   return prob;
 }
 
-// the backward transition's climbing path of NOTES.md: h(x) = H (1 - cos(pi x / 2X)), X = 500 m
+// the backward transition's climbing path of docs/paper-notes.md: h(x) = H (1 - cos(pi x / 2X)), X = 500 m
 SpeedProfileProblem climbProblem(int n, double height, double v0, double vf) {
   PathSpec spec;
   spec.type = PathSpec::Type::CosineClimb;
@@ -169,7 +169,7 @@ TEST(SpeedProfile, ClpAndGlpkCostsAgreeOnClimbingPaths) {
     std::printf("climb H = %g m, V %g -> %g, d = %g: CLP %.10f (%d it), GLPK %.10f (%d it), rel diff %.2e\n", c.height,
                 c.v0, c.vf, c.drag, clp.objective, clp.iterations, glpk.objective, glpk.iterations,
                 relDiff(glpk.objective, clp.objective));
-    // NOTES.md: profiles may differ at equal cost, so compare costs
+    // docs/paper-notes.md: profiles may differ at equal cost, so compare costs
     EXPECT_LT(relDiff(glpk.objective, clp.objective), 1e-7);
     expectFeasible(p, prob, s, clp);
     s.solver = Solver::Glpk;
@@ -193,13 +193,13 @@ TEST(SpeedProfile, ForwardCaseIpoptMatchesCuttingPlaneAndNotes) {
   std::printf("                    cuts  %.9f = %.9f + 0.05 x %.6f s (%d rounds), rel diff %.2e\n", rc.objective,
               rc.energy_term, rc.time, rc.iterations, relDiff(ri.objective, rc.objective));
   EXPECT_LT(relDiff(ri.objective, rc.objective), 1e-6);
-  // NOTES.md: 3.108358 = 2.116676 + 0.05 x 19.83 s (their mesh and trim may differ slightly)
+  // docs/paper-notes.md: 3.108358 = 2.116676 + 0.05 x 19.83 s (their mesh and trim may differ slightly)
   EXPECT_LT(relDiff(ri.objective, 3.108358), 5e-3);
   EXPECT_LT(relDiff(ri.energy_term, 2.116676), 5e-3);
   EXPECT_LT(relDiff(ri.time, 19.83), 5e-3);
   expectFeasible(p, prob, si, ri);
   expectFeasible(p, prob, sc, rc);
-  // NOTES.md: with the time weight the optimum accelerates at the limit from the start (no creep)
+  // docs/paper-notes.md: with the time weight the optimum accelerates at the limit from the start (no creep)
   EXPECT_NEAR((ri.energy[1] - ri.energy[0]) / (2 * prob.delta[0]), p.accel_max, 1e-4);
   // Auto picks IPOPT when w_t > 0
   EXPECT_EQ(solveSpeedProfile(p, prob, settingsFor(Solver::Auto, 0.05, 0.5)).solver, "ipopt");
@@ -345,7 +345,7 @@ TEST(SpeedProfile, IpoptDerivativesMatchFiniteDifferences) {
 TEST(SpeedProfile, FixedTauIsHonouredByEveryBackend) {
   const AircraftParams p;
   SpeedProfileProblem prob = levelProblem(1000, 500, 0.5, 40);
-  // NOTES.md "Initial trim": the reference fixed tau_0, tau_1 to 1539.6 N and 1370.3 N
+  // docs/paper-notes.md "Initial trim": the reference fixed tau_0, tau_1 to 1539.6 N and 1370.3 N
   prob.fixed_tau_index = {0, 1};
   prob.fixed_tau_value = {1539.6, 1370.3};
   const SpeedProfileProblem free_prob = levelProblem(1000, 500, 0.5, 40);
@@ -371,7 +371,7 @@ TEST(SpeedProfile, FixedTauIsHonouredByEveryBackend) {
   EXPECT_NE(bad.message.find("fixed tau_0"), std::string::npos) << bad.message;
 }
 
-// ---- graded meshes (the planner's default, NOTES.md: steps down to ~2 mm) ----
+// ---- graded meshes (the planner's default, docs/paper-notes.md: steps down to ~2 mm) ----
 
 TEST(SpeedProfile, GradedMeshBackendsAgree) {
   const AircraftParams p;

@@ -55,7 +55,7 @@ TEST(SceneRenderer, RendersRealModelAndFramesChangeWithPose) {
 }
 
 TEST(SceneRenderer, FullHdBufferIsFilledOutsideDefaultSize) {
-  // gotcha 5: without offwidth/offheight the area outside 640x480 stays black
+  // without offwidth/offheight the area outside 640x480 stays black
   GlContext gl;
   UniqueMjModel model = loadModel(kModel);
   SceneRendererOptions o;

@@ -1,4 +1,4 @@
-// The physical check of acceptance 2, shared by the sim tests: finite differences of a sim.csv log
+// The physical check (logged motion against the equations of motion), shared by the sim tests: finite differences of a sim.csv log
 // against the paper's equations of motion (1)-(3) applied to the logged states and inputs, with the
 // independent reference of tests/sim/paper_reference.h.
 #pragma once

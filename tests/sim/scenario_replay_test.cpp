@@ -1,4 +1,4 @@
-// The planner's own plans replayed in the simulator (issue 3's scenario tests): paper_forward and
+// The planner's own plans replayed in the simulator (the simulator's scenario tests): paper_forward and
 // forward with tvlqr in calm air, forward_gust with tvlqr against open_loop, and the physical check
 // on a real sim.csv. Each scenario is planned once by the real binary (cached on disk); a scenario
 // file that does not exist yet is skipped with a message.
@@ -112,7 +112,7 @@ double planSpeedInconsistency(const std::string& plan_csv) {
   return worst;
 }
 
-// issue 3: tvlqr in calm air keeps the planned altitude within 2 m and the speed within 1 m/s, and
+// the tracking claim: tvlqr in calm air keeps the planned altitude within 2 m and the speed within 1 m/s, and
 // ends within 1 m/s of V_f. The speed bound is checked as stated where the plan is consistent; where the
 // plan's own V disagrees with its inputs by more than 1 m/s (the forward plans), tvlqr must hold the
 // altitude bound and recover at least 40% of that gap (deviation from the issue's 1 m/s, see the note
@@ -221,7 +221,7 @@ TEST(ScenarioReplay, ForwardUpdraftTvlqrBeatsOpenLoop) {
 }
 
 TEST(ScenarioReplay, PhysicalCheckOnARealPlan) {
-  // acceptance 2 on the planner's plan: finite differences of sim.csv against (1)-(3)
+  // the physical check on the planner's plan: finite differences of sim.csv against (1)-(3)
   REQUIRE_SCENARIO("forward_gust");
   REQUIRE_SCENARIO("forward");
   const Tracking t = simulated("forward_gust", "forward", "tvlqr");
