@@ -8,8 +8,10 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
-#include "planner/cancellation.h"
+#include "common/cancellation.h"
 #include "planner/ipopt_status.h"
+#include "planner/structured_ipm.h"
+#include "planner/tnlp_stage_program.h"
 #include "planner/transition_dynamics.h"
 #include "planner/tube_nlp.h"
 
@@ -331,36 +333,12 @@ const char* TubeNlp::rowName(int r, int* step) const {
   return names[r % kRowsPerStep];
 }
 
-TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s,
-                              TubeWarmStart* warm) {
-  TubeSolution sol;
-  const int n = static_cast<int>(prob.delta.size());
-  const double a0 = prob.iw0 - prob.gamma0;
-  const bool use_warm = warm && s.warm_start && warm->valid();
-  Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(p, prob, s, use_warm ? warm : nullptr);
-  // the initial state is fixed: if it breaks a bound, say so instead of letting IPOPT wander
-  for (int k = 0; k < n; ++k) {
-    double lo = 0, hi = 0;
-    const bool nonempty = nlp->alphaBox(k, &lo, &hi);
-    if (!nonempty || (k == 0 && (a0 < lo - 1e-12 || a0 > hi + 1e-12))) {
-      std::ostringstream m;
-      double s_k = 0;
-      for (int j = 0; j < k; ++j) s_k += prob.delta[j];
-      if (!nonempty) {
-        m << "no angle of attack satisfies both |alpha_e| <= alpha_e,max and T(tau, alpha) <= T_bar at step k = " << k
-          << " (s = " << s_k << " m, V = " << std::sqrt(prob.energy[k]) << " m/s, tau = " << prob.tau[k]
-          << " N): alpha_e allows [" << prob.alpha_lo[k] * kDeg << ", " << prob.alpha_hi[k] * kDeg << "] deg";
-      } else {
-        m << "the initial angle of attack i_w0 - gamma0 = " << a0 * kDeg << " deg lies outside [" << lo * kDeg << ", "
-          << hi * kDeg << "] deg at step 0 (alpha_e limit, fit range or thrust limit T(tau_0, alpha_0) = "
-          << thrustFromTau(p, prob.tau[0], a0) << " N vs T_bar = " << p.thrust_max << " N)";
-      }
-      sol.status = SolveStatus::Infeasible;
-      sol.message = m.str();
-      return sol;
-    }
-  }
+namespace {
 
+// IPOPT on the TNLP; false if it returned no usable point (sol says why)
+bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool use_warm, TubeWarmStart* warm,
+                TubeSolution* solp, std::string* ipopt_msg_out) {
+  TubeSolution& sol = *solp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto* opt = app->Options().operator->();
   opt->SetStringValue("sb", "yes");
@@ -392,7 +370,7 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     sol.status = SolveStatus::NumericalError;
     sol.message = "IPOPT failed to initialise";
-    return sol;
+    return false;
   }
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   // a requested stop is not a solver outcome
@@ -404,9 +382,104 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
   if (x.empty()) {
     sol.status = SolveStatus::NumericalError;
     sol.message = "IPOPT returned no point (status " + std::to_string(static_cast<int>(st)) + ")";
-    return sol;
+    return false;
   }
   if (warm) *warm = usable(sol.status) ? nlp->result() : TubeWarmStart{};
+  *ipopt_msg_out = ipopt_msg;
+  return true;
+}
+
+// the structured interior-point method on the same TNLP: stage k holds the six variables of step k and
+// its eight rows (two equalities, the tilt dynamics), which reach only steps k and k + 1
+bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWarmStart* warm, TubeSolution* sol,
+                     std::vector<double>* x, std::vector<double>* rows, std::string* msg) {
+  const int nv = nlp.numVars(), nr = nlp.numRows();
+  const int steps = nr / TubeNlp::kRowsPerStep;
+  std::vector<int> vs(nv), vl(nv), rs(nr);
+  for (int i = 0; i < nv; ++i) {
+    vs[i] = i / TubeNlp::kVarsPerStep;
+    vl[i] = i % TubeNlp::kVarsPerStep;
+  }
+  for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
+  TnlpStageProgram prog(nlp, steps + 1, std::move(vs), std::move(vl), std::move(rs));
+  StructuredIpmSettings is;
+  is.max_iter = s.max_iter;
+  is.tol = s.structured_tol;
+  StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(is);
+  std::string err;
+  if (!ipm.setup(prog, &err)) {
+    sol->status = SolveStatus::NumericalError;
+    sol->message = "structured IPM: " + err;
+    return false;
+  }
+  IpmPoint pt;
+  if (use_warm) {
+    pt.x = warm->x;
+    pt.z_lower = warm->z_lower;
+    pt.z_upper = warm->z_upper;
+    pt.lambda = warm->lambda;
+  }
+  const StructuredIpmResult r = ipm.solve(prog, &pt, use_warm);
+  if (r.cancelled) throwIfCancelled("the P2 tube program (structured IPM)");
+  sol->status = r.status;
+  sol->iterations = r.iterations;
+  switch (r.status) {
+    case SolveStatus::Inaccurate: *msg = "solved to the acceptable tolerance only"; break;
+    case SolveStatus::Infeasible: *msg = r.message; break;
+    case SolveStatus::IterationLimit: *msg = "iteration limit reached (raise tube.max_iter)"; break;
+    case SolveStatus::NumericalError: *msg = r.message; break;
+    case SolveStatus::Solved: break;
+  }
+  *x = pt.x;
+  rows->assign(nr, 0.0);
+  nlp.eval_g(nv, x->data(), true, nr, rows->data());
+  if (warm) *warm = usable(r.status) ? TubeWarmStart{pt.x, pt.z_lower, pt.z_upper, pt.lambda} : TubeWarmStart{};
+  return true;
+}
+
+}  // namespace
+
+TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s,
+                              TubeWarmStart* warm) {
+  TubeSolution sol;
+  const int n = static_cast<int>(prob.delta.size());
+  const double a0 = prob.iw0 - prob.gamma0;
+  const bool use_warm = warm && s.warm_start && warm->valid();
+  Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(p, prob, s, use_warm ? warm : nullptr);
+  // the initial state is fixed: if it breaks a bound, say so instead of letting IPOPT wander
+  for (int k = 0; k < n; ++k) {
+    double lo = 0, hi = 0;
+    const bool nonempty = nlp->alphaBox(k, &lo, &hi);
+    if (!nonempty || (k == 0 && (a0 < lo - 1e-12 || a0 > hi + 1e-12))) {
+      std::ostringstream m;
+      double s_k = 0;
+      for (int j = 0; j < k; ++j) s_k += prob.delta[j];
+      if (!nonempty) {
+        m << "no angle of attack satisfies both |alpha_e| <= alpha_e,max and T(tau, alpha) <= T_bar at step k = " << k
+          << " (s = " << s_k << " m, V = " << std::sqrt(prob.energy[k]) << " m/s, tau = " << prob.tau[k]
+          << " N): alpha_e allows [" << prob.alpha_lo[k] * kDeg << ", " << prob.alpha_hi[k] * kDeg << "] deg";
+      } else {
+        m << "the initial angle of attack i_w0 - gamma0 = " << a0 * kDeg << " deg lies outside [" << lo * kDeg << ", "
+          << hi * kDeg << "] deg at step 0 (alpha_e limit, fit range or thrust limit T(tau_0, alpha_0) = "
+          << thrustFromTau(p, prob.tau[0], a0) << " N vs T_bar = " << p.thrust_max << " N)";
+      }
+      sol.status = SolveStatus::Infeasible;
+      sol.message = m.str();
+      return sol;
+    }
+  }
+
+  std::string solver_msg;
+  const char* solver_name = "IPOPT";
+  std::vector<double> x, rows;
+  if (s.solver == TubeSolver::Structured) {
+    solver_name = "structured IPM";
+    if (!solveStructured(*nlp, s, use_warm, warm, &sol, &x, &rows, &solver_msg)) return sol;
+  } else {
+    if (!solveIpopt(nlp, s, use_warm, warm, &sol, &solver_msg)) return sol;
+    x = nlp->result().x;
+    rows = nlp->rows();
+  }
   sol.gamma_lo.resize(n + 1);
   sol.gamma_hi.resize(n + 1);
   sol.iw.resize(n + 1);
@@ -439,7 +512,7 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
     // name the most violated constraint at IPOPT's last point
     std::vector<double> gl(nlp->numRows()), gu(nlp->numRows()), xl(nlp->numVars()), xu(nlp->numVars());
     nlp->get_bounds_info(nlp->numVars(), xl.data(), xu.data(), nlp->numRows(), gl.data(), gu.data());
-    const auto& g = nlp->rows();
+    const auto& g = rows;
     int worst = -1;
     double wv = 0;
     for (int r = 0; r < nlp->numRows() && !g.empty(); ++r) {
@@ -450,8 +523,8 @@ TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, 
       }
     }
     std::ostringstream m;
-    m << "P2 tube program " << toString(sol.status) << " after " << sol.iterations << " IPOPT iterations (" << ipopt_msg
-      << ")";
+    m << "P2 tube program " << toString(sol.status) << " after " << sol.iterations << " " << solver_name
+      << " iterations (" << solver_msg << ")";
     if (worst >= 0) {
       int k = 0;
       const char* name = nlp->rowName(worst, &k);

@@ -11,12 +11,19 @@
 
 namespace tiltwing {
 
+/// Solver of P2-double-dagger: IPOPT (general sparse, MUMPS) or the structured interior-point method
+/// (block-tridiagonal KKT factorisation, planner/structured_ipm.h). Both solve the same TubeNlp.
+enum class TubeSolver { Ipopt, Structured };
+
 /// Settings of P2-double-dagger (scenario section `tube`).
 struct TubeSettings {
+  TubeSolver solver = TubeSolver::Ipopt;  // `tube.solver: ipopt | structured`
   double alpha_e_max = 15 * M_PI / 180;  // |alpha_e| <= alpha_e,max, imposed as per-step alpha bounds [rad]
   bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
-  int max_iter = 300;                    // IPOPT iterations per solve
+  int max_iter = 300;                    // solver iterations per solve
+  double structured_tol = 1e-9;          // the structured solver's dual and complementarity tolerance (same
+                                         // scaling as tol); it is cheap enough to solve tightly
   double tol = 1e-4;                     // IPOPT's overall (optimality) tolerance on the scaled problem, where 1 is a
                                          // 1-degree deviation along the whole path; feasibility is held to 1e-10 rad
                                          // apart. Tubes, climbs and excursions agree with 1e-9 to the digits reported,

@@ -1,0 +1,665 @@
+#include "planner/structured_ipm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "planner/block_tridiagonal.h"
+
+namespace tiltwing {
+
+namespace {
+
+constexpr double kNoBound = 1e19;  // as IPOPT: |bound| >= 1e19 is no bound
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// largest alpha in (0, 1] keeping v + alpha dv >= (1 - tau) v, for v > 0
+inline double stepTo(double v, double dv, double tau, double alpha) {
+  return dv < 0 ? std::min(alpha, -tau * v / dv) : alpha;
+}
+
+}  // namespace
+
+template <int NX, int NE>
+struct StructuredIpm<NX, NE>::Work {
+  static constexpr int NB = NX + NE;
+  using Kkt = BlockTridiagonalLdlt<NB>;
+  using Vec = typename Kkt::Vec;
+
+  int n = 0, m = 0, stages = 0, nj = 0, nh = 0, ncomp = 0;
+  std::vector<int> kidx;              // (n) KKT index of variable i: stage * NB + slot
+  std::vector<int> yidx;              // (m) KKT index of an equality row's multiplier, -1 for the others
+  std::vector<char> fixed, has_xl, has_xu, eq, has_gl, has_gu, used;  // used: (stages * NB) slots
+  std::vector<double> xl, xu, gl, gu;
+  std::vector<int> jrow, jcol, hrow, hcol, row_ptr, row_ent;
+  std::vector<double> jval, hval;
+  // iterate
+  std::vector<double> x, s, y, zl, zu, vl, vu;
+  std::vector<double> sxl, sxu, ssl, ssu;  // slacks to the bounds, kept apart from x and s
+  // residuals and evaluations
+  std::vector<double> grad, g, rx, rs, rp, lam;
+  // condensation and directions
+  std::vector<double> sigx, sigs, q, cl, cu, cvl, cvu;
+  std::vector<double> dx, ds, dy, dzl, dzu, dvl, dvu;
+  std::vector<double> ax, as, azl, azu, avl, avu;  // affine (predictor) direction
+  typename Kkt::Vecs rhs, sol, res, corr, regd;
+  Kkt kkt;
+
+  void addSym(int i, int j, double v) {
+    const int bi = i / NB, bj = j / NB, si = i % NB, sj = j % NB;
+    if (bi == bj) {
+      kkt.diag(bi)(si, sj) += v;
+      if (si != sj) kkt.diag(bi)(sj, si) += v;
+    } else if (bi == bj + 1) {
+      kkt.sub(bj)(si, sj) += v;
+    } else {
+      kkt.sub(bi)(sj, si) += v;
+    }
+  }
+};
+
+template <int NX, int NE>
+StructuredIpm<NX, NE>::StructuredIpm(StructuredIpmSettings s) : s_(s), w_(new Work) {}
+
+template <int NX, int NE>
+StructuredIpm<NX, NE>::~StructuredIpm() = default;
+
+template <int NX, int NE>
+bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
+  Work& w = *w_;
+  constexpr int NB = Work::NB;
+  auto fail = [&](const std::string& e) {
+    if (error) *error = e;
+    return false;
+  };
+  w.n = prog.numVars();
+  w.m = prog.numRows();
+  w.stages = prog.numStages();
+  if (w.n <= 0 || w.stages <= 0) return fail("empty program");
+  const int n = w.n, m = w.m, K = w.stages;
+  w.kidx.assign(n, 0);
+  w.used.assign(static_cast<size_t>(K) * NB, 0);
+  for (int i = 0; i < n; ++i) {
+    const int st = prog.varStage(i), sl = prog.varSlot(i);
+    if (st < 0 || st >= K || sl < 0 || sl >= NX) return fail("variable " + std::to_string(i) + " outside the stages");
+    w.kidx[i] = st * NB + sl;
+    if (w.used[w.kidx[i]]) return fail("two variables share stage " + std::to_string(st) + " slot " + std::to_string(sl));
+    w.used[w.kidx[i]] = 1;
+  }
+  w.xl.resize(n);
+  w.xu.resize(n);
+  w.gl.resize(m);
+  w.gu.resize(m);
+  if (!prog.bounds(w.xl.data(), w.xu.data(), w.gl.data(), w.gu.data())) return fail("bounds callback failed");
+  w.fixed.assign(n, 0);
+  w.has_xl.assign(n, 0);
+  w.has_xu.assign(n, 0);
+  w.ncomp = 0;
+  for (int i = 0; i < n; ++i) {
+    if (w.xl[i] > w.xu[i]) return fail("variable " + std::to_string(i) + " has empty bounds");
+    if (w.xl[i] == w.xu[i]) {
+      w.fixed[i] = 1;
+      continue;
+    }
+    w.has_xl[i] = w.xl[i] > -kNoBound;
+    w.has_xu[i] = w.xu[i] < kNoBound;
+    w.ncomp += w.has_xl[i] + w.has_xu[i];
+  }
+  w.eq.assign(m, 0);
+  w.has_gl.assign(m, 0);
+  w.has_gu.assign(m, 0);
+  w.yidx.assign(m, -1);
+  std::vector<int> eq_count(K, 0);
+  for (int r = 0; r < m; ++r) {
+    const int st = prog.rowStage(r);
+    if (st < 0 || st >= K) return fail("row " + std::to_string(r) + " outside the stages");
+    if (w.gl[r] > w.gu[r]) return fail("row " + std::to_string(r) + " has empty bounds");
+    if (w.gl[r] == w.gu[r]) {
+      w.eq[r] = 1;
+      if (eq_count[st] >= NE) return fail("more than NE equality rows in stage " + std::to_string(st));
+      w.yidx[r] = st * NB + NX + eq_count[st]++;
+      w.used[w.yidx[r]] = 1;
+      continue;
+    }
+    w.has_gl[r] = w.gl[r] > -kNoBound;
+    w.has_gu[r] = w.gu[r] < kNoBound;
+    w.ncomp += w.has_gl[r] + w.has_gu[r];
+  }
+  w.nj = prog.jacobianNonzeros();
+  w.nh = prog.hessianNonzeros();
+  w.jrow.resize(w.nj);
+  w.jcol.resize(w.nj);
+  w.jval.resize(w.nj);
+  w.hrow.resize(w.nh);
+  w.hcol.resize(w.nh);
+  w.hval.resize(w.nh);
+  if (!prog.jacobianStructure(w.jrow.data(), w.jcol.data())) return fail("Jacobian structure callback failed");
+  if (!prog.hessianStructure(w.hrow.data(), w.hcol.data())) return fail("Hessian structure callback failed");
+  // rows may only reach their own stage and the next; the Hessian only neighbouring stages
+  w.row_ptr.assign(m + 1, 0);
+  for (int e = 0; e < w.nj; ++e) {
+    const int r = w.jrow[e], c = w.jcol[e];
+    if (r < 0 || r >= m || c < 0 || c >= n) return fail("Jacobian entry out of range");
+    const int d = prog.varStage(c) - prog.rowStage(r);
+    if (d < 0 || d > 1) return fail("row " + std::to_string(r) + " reaches beyond its stage and the next");
+    ++w.row_ptr[r + 1];
+  }
+  for (int r = 0; r < m; ++r) w.row_ptr[r + 1] += w.row_ptr[r];
+  w.row_ent.resize(w.nj);
+  {
+    std::vector<int> fill(w.row_ptr.begin(), w.row_ptr.end() - 1);
+    for (int e = 0; e < w.nj; ++e) w.row_ent[fill[w.jrow[e]]++] = e;
+  }
+  for (int e = 0; e < w.nh; ++e) {
+    const int a = w.hrow[e], b = w.hcol[e];
+    if (a < 0 || a >= n || b < 0 || b >= n) return fail("Hessian entry out of range");
+    if (std::abs(prog.varStage(a) - prog.varStage(b)) > 1) return fail("Hessian couples stages that are not neighbours");
+  }
+  for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
+    v->assign(n, 0.0);
+  for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.cvl, &w.cvu, &w.ds, &w.dy,
+                  &w.dvl, &w.dvu, &w.as, &w.avl, &w.avu})
+    v->assign(m, 0.0);
+  w.kkt.resize(K);
+  for (auto* v : {&w.rhs, &w.sol, &w.res, &w.corr, &w.regd}) v->assign(K, Work::Vec::Zero());
+  return true;
+}
+
+template <int NX, int NE>
+StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* point, bool warm_start) {
+  using clock = std::chrono::steady_clock;
+  Work& w = *w_;
+  constexpr int NB = Work::NB;
+  const int n = w.n, m = w.m, K = w.stages;
+  StructuredIpmResult res;
+  timing_ = StructuredIpmTiming{};
+  auto numerical = [&](const char* what) {
+    res.status = SolveStatus::NumericalError;
+    res.message = what;
+  };
+
+  // ---- starting point
+  const bool warm = warm_start && point && point->valid() && static_cast<int>(point->x.size()) == n &&
+                    static_cast<int>(point->lambda.size()) == m && static_cast<int>(point->z_lower.size()) == n &&
+                    static_cast<int>(point->z_upper.size()) == n;
+  const double push = warm ? s_.warm_push : s_.bound_push;
+  if (warm) {
+    std::copy(point->x.begin(), point->x.end(), w.x.begin());
+  } else if (!prog.startingPoint(w.x.data())) {
+    numerical("starting point callback failed");
+    return res;
+  }
+  auto interior = [&](double v, double lo, double hi, bool hl, bool hu) {
+    const double range = hl && hu ? hi - lo : 1e300;
+    const double pl = hl ? std::min(push * std::max(1.0, std::fabs(lo)), 0.5 * range) : 0;
+    const double pu = hu ? std::min(push * std::max(1.0, std::fabs(hi)), 0.5 * range) : 0;
+    if (hl) v = std::max(v, lo + pl);
+    if (hu) v = std::min(v, hi - pu);
+    return v;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (w.fixed[i]) {
+      w.x[i] = w.xl[i];
+      w.zl[i] = w.zu[i] = 0;
+      continue;
+    }
+    w.x[i] = interior(w.x[i], w.xl[i], w.xu[i], w.has_xl[i], w.has_xu[i]);
+    w.zl[i] = w.has_xl[i] ? (warm ? std::max(point->z_lower[i], 0.0) : 1.0) : 0;
+    w.zu[i] = w.has_xu[i] ? (warm ? std::max(point->z_upper[i], 0.0) : 1.0) : 0;
+  }
+  if (!prog.rows(w.x.data(), w.g.data())) {
+    numerical("row evaluation failed at the starting point");
+    return res;
+  }
+  for (int r = 0; r < m; ++r) {
+    if (w.eq[r]) {
+      w.s[r] = w.gl[r];
+      w.y[r] = warm ? -point->lambda[r] : 0;
+      w.vl[r] = w.vu[r] = 0;
+      continue;
+    }
+    w.s[r] = interior(w.g[r], w.gl[r], w.gu[r], w.has_gl[r], w.has_gu[r]);
+    const double yr = warm ? -point->lambda[r] : 0;
+    w.vl[r] = w.has_gl[r] ? (warm ? std::max(yr, 0.0) : 1.0) : 0;
+    w.vu[r] = w.has_gu[r] ? (warm ? std::max(-yr, 0.0) : 1.0) : 0;
+    w.y[r] = w.vl[r] - w.vu[r];
+  }
+  if (warm) {
+    // keep every complementarity product away from zero, so that the barrier can still move the point
+    auto raise = [&](double t, double* z) { *z = std::max(*z, s_.warm_mu / t); };
+    for (int i = 0; i < n; ++i) {
+      if (w.has_xl[i]) raise(w.x[i] - w.xl[i], &w.zl[i]);
+      if (w.has_xu[i]) raise(w.xu[i] - w.x[i], &w.zu[i]);
+    }
+    for (int r = 0; r < m; ++r) {
+      if (w.has_gl[r]) raise(w.s[r] - w.gl[r], &w.vl[r]);
+      if (w.has_gu[r]) raise(w.gu[r] - w.s[r], &w.vu[r]);
+    }
+  }
+
+  for (int i = 0; i < n; ++i) {
+    w.sxl[i] = w.x[i] - w.xl[i];
+    w.sxu[i] = w.xu[i] - w.x[i];
+  }
+  for (int r = 0; r < m; ++r) {
+    w.ssl[r] = w.s[r] - w.gl[r];
+    w.ssu[r] = w.gu[r] - w.s[r];
+  }
+  double reg_p = s_.reg_primal, reg_d = s_.reg_dual;
+  const double ncomp = std::max(1, w.ncomp);
+  double pinf = 0, dinf = 0, cinf = 0, mu = 0;
+  double pinf_hist[6] = {0, 0, 0, 0, 0, 0};
+  double pinf_best = 1e300, pinf_best_before = 1e300;
+  int it = 0;
+  for (;; ++it) {
+    // ---- evaluate
+    auto t0 = clock::now();
+    for (int r = 0; r < m; ++r) w.lam[r] = w.eq[r] ? -w.y[r] : -(w.vl[r] - w.vu[r]);
+    if (!prog.gradient(w.x.data(), w.grad.data()) || !prog.rows(w.x.data(), w.g.data()) ||
+        !prog.jacobianValues(w.x.data(), w.jval.data()) ||
+        !prog.hessianValues(w.x.data(), 1.0, w.lam.data(), w.hval.data())) {
+      numerical("function evaluation failed");
+      break;
+    }
+    timing_.eval_s += seconds(t0, clock::now());
+    // ---- residuals
+    for (int i = 0; i < n; ++i) w.rx[i] = w.fixed[i] ? 0 : w.grad[i] - w.zl[i] + w.zu[i];
+    for (int e = 0; e < w.nj; ++e) {
+      const int c = w.jcol[e];
+      if (!w.fixed[c]) w.rx[c] -= w.jval[e] * w.y[w.jrow[e]];
+    }
+    pinf = dinf = cinf = 0;
+    double comp_sum = 0, dual_sum = 0;
+    for (int i = 0; i < n; ++i) {
+      dinf = std::max(dinf, std::fabs(w.rx[i]));
+      if (w.has_xl[i]) {
+        const double c = w.sxl[i] * w.zl[i];
+        comp_sum += c;
+        cinf = std::max(cinf, c);
+        dual_sum += w.zl[i];
+      }
+      if (w.has_xu[i]) {
+        const double c = w.sxu[i] * w.zu[i];
+        comp_sum += c;
+        cinf = std::max(cinf, c);
+        dual_sum += w.zu[i];
+      }
+    }
+    for (int r = 0; r < m; ++r) {
+      if (w.eq[r]) {
+        w.rs[r] = 0;
+        w.rp[r] = w.g[r] - w.gl[r];
+        dual_sum += std::fabs(w.y[r]);
+      } else {
+        w.rs[r] = w.y[r] - w.vl[r] + w.vu[r];
+        // against the slack kept apart from its bound (a slack below the bound's ulp would vanish in s - g_l)
+        w.rp[r] = w.has_gl[r] ? (w.g[r] - w.gl[r]) - w.ssl[r] : w.has_gu[r] ? (w.g[r] - w.gu[r]) + w.ssu[r] : 0;
+        dinf = std::max(dinf, std::fabs(w.rs[r]));
+        if (w.has_gl[r]) {
+          const double c = w.ssl[r] * w.vl[r];
+          comp_sum += c;
+          cinf = std::max(cinf, c);
+          dual_sum += w.vl[r];
+        }
+        if (w.has_gu[r]) {
+          const double c = w.ssu[r] * w.vu[r];
+          comp_sum += c;
+          cinf = std::max(cinf, c);
+          dual_sum += w.vu[r];
+        }
+      }
+      pinf = std::max(pinf, std::fabs(w.rp[r]));
+    }
+    mu = comp_sum / ncomp;
+    if (!std::isfinite(pinf) || !std::isfinite(dinf) || !std::isfinite(mu)) {
+      numerical("non-finite iterate");
+      break;
+    }
+    const double sd = std::max(100.0, dual_sum / std::max(1, w.ncomp + m)) / 100;
+    const double sc = std::max(100.0, dual_sum / ncomp) / 100;
+    res.primal_infeasibility = pinf;
+    res.dual_infeasibility = dinf / sd;
+    res.complementarity = cinf / sc;
+    if (pinf <= s_.feas_tol && dinf <= s_.tol * sd && cinf <= s_.tol * sc) {
+      res.status = SolveStatus::Solved;
+      break;
+    }
+    // a stalled primal residual while the barrier has vanished, never close to feasible: a point of least
+    // infeasibility
+    pinf_hist[it % 6] = pinf;
+    pinf_best = std::min(pinf_best, pinf);
+    if (it >= 6) {
+      const double before = pinf_hist[(it + 1) % 6];
+      pinf_best_before = std::min(pinf_best_before, before);
+      const double recent = *std::min_element(pinf_hist, pinf_hist + 6);
+      if (cinf <= s_.tol * sc && pinf_best > s_.feas_tol * s_.acceptable_factor && recent > 0.9 * pinf_best_before) {
+        res.status = SolveStatus::Infeasible;
+        res.message = "the row residual stalls at " + std::to_string(pinf) + " while complementarity has converged";
+        break;
+      }
+    }
+    bool weak_certificate = false;
+    // ---- infeasibility: diverging multipliers that certify (Farkas) the linearised rows empty
+    {
+      double nu = 0, gmax = 1;
+      for (int i = 0; i < n; ++i) {
+        nu = std::max({nu, w.zl[i], w.zu[i]});
+        gmax = std::max(gmax, std::fabs(w.grad[i]));
+      }
+      for (int r = 0; r < m; ++r) nu = std::max({nu, std::fabs(w.y[r]), w.vl[r], w.vu[r]});
+      if (nu > s_.infeasible_dual * gmax) {
+        // A = J^T (v_l - v_u + y_E) + z_l - z_u and c0 = sum of multipliers times the rows' slack; A ~ 0
+        // with c0 < 0 proves that no point satisfies the linearised rows, a superset of the feasible set
+        std::fill(w.dx.begin(), w.dx.end(), 0.0);
+        for (int e = 0; e < w.nj; ++e) {
+          const int r = w.jrow[e];
+          w.dx[w.jcol[e]] += w.jval[e] * (w.eq[r] ? w.y[r] : w.vl[r] - w.vu[r]);
+        }
+        double amax = 0, c0 = 0;
+        for (int i = 0; i < n; ++i) {
+          if (w.fixed[i]) continue;
+          amax = std::max(amax, std::fabs(w.dx[i] + w.zl[i] - w.zu[i]));
+          if (w.has_xl[i]) c0 += w.zl[i] * w.sxl[i];
+          if (w.has_xu[i]) c0 += w.zu[i] * w.sxu[i];
+        }
+        for (int r = 0; r < m; ++r) {
+          if (w.eq[r]) c0 += w.y[r] * (w.g[r] - w.gl[r]);
+          if (w.has_gl[r]) c0 += w.vl[r] * (w.g[r] - w.gl[r]);
+          if (w.has_gu[r]) c0 += w.vu[r] * (w.gu[r] - w.g[r]);
+        }
+        amax /= nu;
+        c0 /= nu;
+        weak_certificate = c0 < -1e-9 && amax <= 1e-1 * -c0;
+        if (c0 < -1e-9 && amax <= 1e-3 * -c0) {
+          res.status = SolveStatus::Infeasible;
+          res.message = "the multipliers diverge and certify that the rows cannot be satisfied";
+          break;
+        }
+      }
+    }
+    if (it >= s_.max_iter) {
+      const double f = s_.acceptable_factor;
+      const bool acceptable = pinf <= s_.feas_tol * f && dinf <= s_.tol * f * sd && cinf <= s_.tol * f * sc;
+      res.status = acceptable ? SolveStatus::Inaccurate : SolveStatus::IterationLimit;
+      break;
+    }
+    if (prog.stopRequested()) {
+      res.cancelled = true;
+      res.status = SolveStatus::IterationLimit;
+      res.message = "stopped on request";
+      break;
+    }
+
+    // ---- condensed KKT matrix
+    t0 = clock::now();
+    for (int i = 0; i < n; ++i) {
+      double sg = 0;
+      if (w.has_xl[i]) sg += w.zl[i] / w.sxl[i];
+      if (w.has_xu[i]) sg += w.zu[i] / w.sxu[i];
+      w.sigx[i] = sg;
+    }
+    for (int r = 0; r < m; ++r) {
+      double sg = 0;
+      if (w.has_gl[r]) sg += w.vl[r] / w.ssl[r];
+      if (w.has_gu[r]) sg += w.vu[r] / w.ssu[r];
+      w.sigs[r] = sg;
+    }
+    bool factored = false;
+    for (int attempt = 0; attempt < 8 && !factored; ++attempt) {
+      w.kkt.setZero();
+      for (int k = 0; k < K; ++k) w.regd[k].setZero();
+      for (int b = 0; b < K * NB; ++b) {
+        if (!w.used[b]) w.kkt.diag(b / NB)(b % NB, b % NB) = (b % NB) < NX ? 1.0 : -1.0;
+      }
+      for (int i = 0; i < n; ++i) {
+        const int I = w.kidx[i];
+        if (w.fixed[i]) {
+          w.kkt.diag(I / NB)(I % NB, I % NB) = 1;
+        } else {
+          w.kkt.diag(I / NB)(I % NB, I % NB) += w.sigx[i] + reg_p;
+          w.regd[I / NB](I % NB) = reg_p;
+        }
+      }
+      for (int e = 0; e < w.nh; ++e) {
+        const int a = w.hrow[e], b = w.hcol[e];
+        if (w.fixed[a] || w.fixed[b] || w.hval[e] == 0) continue;
+        w.addSym(w.kidx[a], w.kidx[b], w.hval[e]);
+      }
+      for (int r = 0; r < m; ++r) {
+        const int p0 = w.row_ptr[r], p1 = w.row_ptr[r + 1];
+        if (w.eq[r]) {
+          const int Y = w.yidx[r];
+          w.kkt.diag(Y / NB)(Y % NB, Y % NB) -= reg_d;
+          w.regd[Y / NB](Y % NB) = -reg_d;
+          for (int p = p0; p < p1; ++p) {
+            const int e = w.row_ent[p];
+            if (!w.fixed[w.jcol[e]]) w.addSym(Y, w.kidx[w.jcol[e]], w.jval[e]);
+          }
+          continue;
+        }
+        const double sg = w.sigs[r];
+        if (sg == 0) continue;
+        for (int p = p0; p < p1; ++p) {
+          const int ep = w.row_ent[p];
+          if (w.fixed[w.jcol[ep]]) continue;
+          const int Ip = w.kidx[w.jcol[ep]];
+          w.addSym(Ip, Ip, sg * w.jval[ep] * w.jval[ep]);
+          for (int qq = p + 1; qq < p1; ++qq) {
+            const int eq = w.row_ent[qq];
+            if (w.fixed[w.jcol[eq]]) continue;
+            const int Iq = w.kidx[w.jcol[eq]];
+            const double v = sg * w.jval[ep] * w.jval[eq];
+            if (Ip == Iq) {
+              w.addSym(Ip, Ip, 2 * v);
+            } else {
+              w.addSym(Ip, Iq, v);
+            }
+          }
+        }
+      }
+      auto t1 = clock::now();
+      timing_.assemble_s += seconds(t0, t1);
+      factored = w.kkt.factorize(NX);
+      timing_.factor_s += seconds(t1, clock::now());
+      ++timing_.factorizations;
+      t0 = clock::now();
+      // a pivot of the wrong sign: rounding in a nearly singular block; regularise both blocks more
+      if (!factored) {
+        reg_p = std::max(reg_p * 100, 1e-8);
+        reg_d = std::max(reg_d * 100, 1e-8);
+      }
+    }
+    if (!factored) {
+      // at the end of a solve, rounding can leave the last digits of the dual residual out of reach while
+      // the matrix degenerates; the point is still good to the acceptable tolerance
+      const double f = s_.acceptable_factor;
+      if (pinf <= s_.feas_tol * f && dinf <= s_.tol * f * sd && cinf <= s_.tol * f * sc) {
+        res.status = SolveStatus::Inaccurate;
+        res.message = "stopped at the acceptable tolerance: the KKT matrix became too ill-conditioned";
+      } else if (weak_certificate || (pinf > s_.feas_tol * f && cinf <= s_.tol * f * sc)) {
+        res.status = SolveStatus::Infeasible;
+        res.message = "the multipliers diverge (and nearly certify that the rows cannot be satisfied)";
+      } else {
+        numerical("the KKT matrix could not be factorised (regularisation exhausted)");
+      }
+      break;
+    }
+
+    // ---- one direction for given complementarity right-hand sides (cl, cu, cvl, cvu)
+    auto direction = [&]() {
+      auto ts = clock::now();
+      for (int k = 0; k < K; ++k) w.rhs[k].setZero();
+      for (int r = 0; r < m; ++r) {
+        if (w.eq[r]) {
+          const int Y = w.yidx[r];
+          w.rhs[Y / NB](Y % NB) = -w.rp[r];
+          continue;
+        }
+        double qr = -w.rs[r];
+        if (w.has_gl[r]) qr -= w.cvl[r] / w.ssl[r];
+        if (w.has_gu[r]) qr += w.cvu[r] / w.ssu[r];
+        w.q[r] = qr;
+      }
+      for (int i = 0; i < n; ++i) {
+        if (w.fixed[i]) continue;
+        double v = -w.rx[i];
+        if (w.has_xl[i]) v -= w.cl[i] / w.sxl[i];
+        if (w.has_xu[i]) v += w.cu[i] / w.sxu[i];
+        const int I = w.kidx[i];
+        w.rhs[I / NB](I % NB) += v;
+      }
+      for (int e = 0; e < w.nj; ++e) {
+        const int r = w.jrow[e], c = w.jcol[e];
+        if (w.eq[r] || w.fixed[c]) continue;
+        const int I = w.kidx[c];
+        w.rhs[I / NB](I % NB) += w.jval[e] * (w.q[r] - w.sigs[r] * w.rp[r]);
+      }
+      for (int k = 0; k < K; ++k) w.sol[k] = w.rhs[k];
+      w.kkt.solve(w.sol.data());
+      // iterative refinement against the matrix without its static regularisation
+      for (int rf = 0; rf < s_.refinement_steps; ++rf) {
+        w.kkt.multiply(w.sol.data(), w.res.data());
+        for (int k = 0; k < K; ++k) {
+          w.corr[k] = w.rhs[k] - w.res[k] + w.regd[k].cwiseProduct(w.sol[k]);
+        }
+        w.kkt.solve(w.corr.data());
+        for (int k = 0; k < K; ++k) w.sol[k] += w.corr[k];
+      }
+      for (int i = 0; i < n; ++i) w.dx[i] = w.fixed[i] ? 0 : w.sol[w.kidx[i] / NB](w.kidx[i] % NB);
+      for (int r = 0; r < m; ++r) w.ds[r] = w.eq[r] ? 0 : w.rp[r];
+      for (int e = 0; e < w.nj; ++e) {
+        const int r = w.jrow[e];
+        if (!w.eq[r]) w.ds[r] += w.jval[e] * w.dx[w.jcol[e]];
+      }
+      for (int r = 0; r < m; ++r) {
+        if (w.eq[r]) {
+          w.dy[r] = -w.sol[w.yidx[r] / NB](w.yidx[r] % NB);
+          w.dvl[r] = w.dvu[r] = 0;
+          continue;
+        }
+        w.dy[r] = w.q[r] - w.sigs[r] * w.ds[r];
+        w.dvl[r] = w.has_gl[r] ? -(w.cvl[r] + w.vl[r] * w.ds[r]) / w.ssl[r] : 0;
+        w.dvu[r] = w.has_gu[r] ? -(w.cvu[r] - w.vu[r] * w.ds[r]) / w.ssu[r] : 0;
+      }
+      for (int i = 0; i < n; ++i) {
+        w.dzl[i] = w.has_xl[i] ? -(w.cl[i] + w.zl[i] * w.dx[i]) / w.sxl[i] : 0;
+        w.dzu[i] = w.has_xu[i] ? -(w.cu[i] - w.zu[i] * w.dx[i]) / w.sxu[i] : 0;
+      }
+      timing_.solve_s += seconds(ts, clock::now());
+    };
+    auto stepLengths = [&](double tau, double* ap, double* ad) {
+      double a = 1, b = 1;
+      for (int i = 0; i < n; ++i) {
+        if (w.has_xl[i]) {
+          a = stepTo(w.sxl[i], w.dx[i], tau, a);
+          b = stepTo(w.zl[i], w.dzl[i], tau, b);
+        }
+        if (w.has_xu[i]) {
+          a = stepTo(w.sxu[i], -w.dx[i], tau, a);
+          b = stepTo(w.zu[i], w.dzu[i], tau, b);
+        }
+      }
+      for (int r = 0; r < m; ++r) {
+        if (w.has_gl[r]) {
+          a = stepTo(w.ssl[r], w.ds[r], tau, a);
+          b = stepTo(w.vl[r], w.dvl[r], tau, b);
+        }
+        if (w.has_gu[r]) {
+          a = stepTo(w.ssu[r], -w.ds[r], tau, a);
+          b = stepTo(w.vu[r], w.dvu[r], tau, b);
+        }
+      }
+      *ap = a;
+      *ad = b;
+    };
+
+    // ---- predictor (affine scaling)
+    for (int i = 0; i < n; ++i) {
+      w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] : 0;
+      w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] : 0;
+    }
+    for (int r = 0; r < m; ++r) {
+      w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] : 0;
+      w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
+    }
+    direction();
+    double ap = 1, ad = 1;
+    stepLengths(1.0, &ap, &ad);
+    double mu_aff = 0;
+    for (int i = 0; i < n; ++i) {
+      if (w.has_xl[i]) mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);
+      if (w.has_xu[i]) mu_aff += (w.sxu[i] - ap * w.dx[i]) * (w.zu[i] + ad * w.dzu[i]);
+    }
+    for (int r = 0; r < m; ++r) {
+      if (w.has_gl[r]) mu_aff += (w.ssl[r] + ap * w.ds[r]) * (w.vl[r] + ad * w.dvl[r]);
+      if (w.has_gu[r]) mu_aff += (w.ssu[r] - ap * w.ds[r]) * (w.vu[r] + ad * w.dvu[r]);
+    }
+    mu_aff /= ncomp;
+    const double sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
+    // no closer to the boundary than the tolerance asks for: the KKT matrix degenerates as mu -> 0
+    const double target = std::max(sigma * mu, 1e-3 * s_.tol);
+    // ---- corrector: centring plus the second-order term of the predictor
+    for (int i = 0; i < n; ++i) {
+      if (w.has_xl[i]) w.cl[i] += w.dx[i] * w.dzl[i] - target;
+      if (w.has_xu[i]) w.cu[i] += -w.dx[i] * w.dzu[i] - target;
+    }
+    for (int r = 0; r < m; ++r) {
+      if (w.has_gl[r]) w.cvl[r] += w.ds[r] * w.dvl[r] - target;
+      if (w.has_gu[r]) w.cvu[r] += -w.ds[r] * w.dvu[r] - target;
+    }
+    direction();
+    // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
+    const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
+    stepLengths(tau, &ap, &ad);
+    for (int i = 0; i < n; ++i) {
+      w.x[i] += ap * w.dx[i];
+      w.sxl[i] += ap * w.dx[i];
+      w.sxu[i] -= ap * w.dx[i];
+      w.zl[i] += ad * w.dzl[i];
+      w.zu[i] += ad * w.dzu[i];
+    }
+    for (int r = 0; r < m; ++r) {
+      if (!w.eq[r]) {
+        w.s[r] += ap * w.ds[r];
+        w.ssl[r] += ap * w.ds[r];
+        w.ssu[r] -= ap * w.ds[r];
+      }
+      w.y[r] += ad * w.dy[r];
+      w.vl[r] += ad * w.dvl[r];
+      w.vu[r] += ad * w.dvu[r];
+    }
+    reg_p = std::max(s_.reg_primal, reg_p * 0.1);
+    reg_d = std::max(s_.reg_dual, reg_d * 0.1);
+  }
+  res.iterations = it;
+  if (!prog.objective(w.x.data(), &res.objective)) res.objective = NAN;
+  if (res.status != SolveStatus::Solved) {
+    // the most violated row at the last point
+    if (prog.rows(w.x.data(), w.g.data())) {
+      for (int r = 0; r < m; ++r) {
+        const double v = std::max(w.gl[r] - w.g[r], w.g[r] - w.gu[r]);
+        if (v > res.worst_violation) {
+          res.worst_violation = v;
+          res.worst_row = r;
+        }
+      }
+    }
+  }
+  if (point) {
+    point->x = w.x;
+    point->z_lower = w.zl;
+    point->z_upper = w.zu;
+    point->lambda.resize(m);
+    for (int r = 0; r < m; ++r) point->lambda[r] = -w.y[r];
+  }
+  return res;
+}
+
+template class StructuredIpm<6, 2>;
+template class StructuredIpm<2, 2>;
+
+}  // namespace tiltwing

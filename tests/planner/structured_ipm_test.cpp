@@ -1,0 +1,197 @@
+// The structured interior-point method: its block-tridiagonal factorisation against a dense solve, and
+// P2-double-dagger against IPOPT (the independent solver) on hundreds of generated problems, feasible and
+// infeasible.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "planner/block_tridiagonal.h"
+#include "planner/tube_program.h"
+
+namespace tiltwing {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+TEST(StructuredIpm, BlockTridiagonalLdltMatchesDenseSolve) {
+  constexpr int NB = 8, NX = 6;
+  const int blocks = 40, n = NB * blocks;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1, 1);
+  BlockTridiagonalLdlt<NB> kkt;
+  kkt.resize(blocks);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  // quasi-definite: positive definite primal slots, negative definite dual slots, random couplings
+  for (int k = 0; k < blocks; ++k) {
+    Eigen::Matrix<double, NB, NB> a = Eigen::Matrix<double, NB, NB>::Zero();
+    Eigen::Matrix<double, NX, NX> r = Eigen::Matrix<double, NX, NX>::NullaryExpr([&]() { return d(rng); });
+    a.topLeftCorner<NX, NX>() = r * r.transpose() + 1e-3 * Eigen::Matrix<double, NX, NX>::Identity();
+    a.bottomRightCorner<NB - NX, NB - NX>() = -1e-6 * Eigen::Matrix<double, NB - NX, NB - NX>::Identity();
+    Eigen::Matrix<double, NB - NX, NX> j = Eigen::Matrix<double, NB - NX, NX>::NullaryExpr([&]() { return d(rng); });
+    a.bottomLeftCorner<NB - NX, NX>() = j;
+    a.topRightCorner<NX, NB - NX>() = j.transpose();
+    kkt.diag(k) = a;
+    dense.block<NB, NB>(NB * k, NB * k) = a;
+    if (k + 1 < blocks) {
+      // couplings of x_{k+1} with x_k (both primal) and with y_k (the dynamics rows of stage k)
+      Eigen::Matrix<double, NB, NB> b = Eigen::Matrix<double, NB, NB>::Zero();
+      b.topLeftCorner<NX, NX>() = 0.1 * Eigen::Matrix<double, NX, NX>::NullaryExpr([&]() { return d(rng); });
+      b.topRightCorner<NX, NB - NX>() = Eigen::Matrix<double, NX, NB - NX>::NullaryExpr([&]() { return d(rng); });
+      kkt.sub(k) = b;
+      dense.block<NB, NB>(NB * (k + 1), NB * k) = b;
+      dense.block<NB, NB>(NB * k, NB * (k + 1)) = b.transpose();
+    }
+  }
+  // the primal block must stay positive definite for the inertia check: add the couplings' share
+  for (int k = 0; k < blocks; ++k) {
+    kkt.diag(k).topLeftCorner<NX, NX>() += Eigen::Matrix<double, NX, NX>::Identity();
+    dense.block<NX, NX>(NB * k, NB * k) += Eigen::Matrix<double, NX, NX>::Identity();
+  }
+  ASSERT_TRUE(kkt.factorize(NX));
+  Eigen::VectorXd rhs = Eigen::VectorXd::NullaryExpr(n, [&]() { return d(rng); });
+  std::vector<BlockTridiagonalLdlt<NB>::Vec, Eigen::aligned_allocator<BlockTridiagonalLdlt<NB>::Vec>> x(blocks), y(blocks);
+  for (int k = 0; k < blocks; ++k) x[k] = rhs.segment<NB>(NB * k);
+  kkt.solve(x.data());
+  const Eigen::VectorXd ref = dense.partialPivLu().solve(rhs);
+  for (int k = 0; k < blocks; ++k) {
+    for (int i = 0; i < NB; ++i) ASSERT_NEAR(x[k](i), ref(NB * k + i), 1e-8 * (1 + std::fabs(ref(NB * k + i))));
+  }
+  kkt.multiply(x.data(), y.data());
+  for (int k = 0; k < blocks; ++k) EXPECT_LT((y[k] - rhs.segment<NB>(NB * k)).norm(), 1e-9);
+  // a wrong inertia is reported, not factorised
+  kkt.diag(3)(0, 0) = -100;
+  EXPECT_FALSE(kkt.factorize(NX));
+}
+
+// a random small tube program: convex quadratic refits around a trim-like guess, random boxes and speeds;
+// `unreachable` asks for a final tilt angle the torque limit cannot reach in the length given
+TubeProblem randomProblem(const AircraftParams& p, std::mt19937* rng, int n, bool unreachable, TubeSettings* ts) {
+  std::uniform_real_distribution<double> u(0, 1);
+  TubeProblem tp;
+  const double mg = p.mass * p.gravity;
+  const double v0 = 6 + 14 * u(*rng), acc = 2 * u(*rng);
+  tp.delta.assign(n, 0.3 + 0.7 * u(*rng));
+  tp.energy.resize(n + 1);
+  tp.energy[0] = v0 * v0;
+  for (int k = 0; k < n; ++k) tp.energy[k + 1] = tp.energy[k] + 2 * acc * tp.delta[k];
+  tp.tau.assign(n, 1500 + 1000 * u(*rng));
+  const double gref = (u(*rng) - 0.5) * 4 * kDeg;
+  tp.gamma_ref.assign(n, gref);
+  const double a0 = (5 + 40 * u(*rng)) * kDeg;
+  tp.alpha_lo.resize(n);
+  tp.alpha_hi.resize(n);
+  tp.g.resize(n);
+  tp.h.resize(n);
+  for (int k = 0; k < n; ++k) {
+    tp.alpha_lo[k] = a0 - (4 + 20 * u(*rng)) * kDeg;
+    tp.alpha_hi[k] = a0 + (4 + 20 * u(*rng)) * kDeg;
+    Quadratic g, h;
+    g.a0 = h.a0 = a0;
+    const double f0 = mg * (1 + 0.05 * (u(*rng) - 0.5)), f1 = mg * (0.5 + 2 * u(*rng));
+    g.c2 = mg * 2 * u(*rng);
+    h.c2 = mg * 2 * u(*rng);
+    h.c0 = mg * u(*rng);
+    g.c0 = f0 + h.c0;
+    h.c1 = mg * (u(*rng) - 0.5);
+    g.c1 = f1 + h.c1;
+    tp.g[k] = g;
+    tp.h[k] = h;
+  }
+  tp.gamma0 = gref + (u(*rng) - 0.5) * 2 * kDeg;
+  tp.iw0 = a0 + tp.gamma0;
+  tp.zeta0 = (u(*rng) - 0.5) * 0.01;
+  tp.gamma_guess.assign(n + 1, tp.gamma0);
+  tp.iw_guess.assign(n + 1, tp.iw0);
+  tp.zeta_guess.assign(n + 1, 0.0);
+  tp.torque_guess.assign(n, 0.0);
+  ts->thrust_limit = u(*rng) < 0.5;
+  ts->exact_tilt_step = u(*rng) < 0.5;
+  ts->has_iw_final = unreachable || u(*rng) < 0.1;
+  ts->iw_final = tp.iw0 + (unreachable ? (u(*rng) < 0.5 ? -1 : 1) * (10 + 20 * u(*rng)) : 0.02 * (u(*rng) - 0.5)) * kDeg;
+  return tp;
+}
+
+TEST(StructuredIpm, MatchesIpoptOnGeneratedTubePrograms) {
+  const AircraftParams p;
+  std::mt19937 rng(2027);
+  int solved = 0, infeasible = 0, other = 0, its_a = 0, its_b = 0, structured_inaccurate = 0;
+  double time_a = 0, time_b = 0;
+  // IPOPT takes ~0.25 s on an infeasible instance (restoration phase): keep those few and short
+  const int instances = 200;
+  for (int t = 0; t < instances; ++t) {
+    const bool unreachable = t % 16 == 15;
+    const int n = unreachable ? 4 + t % 3 : 4 + t % 17;
+    TubeSettings ts;
+    const TubeProblem tp = randomProblem(p, &rng, n, unreachable, &ts);
+    TubeSettings ref = ts;
+    ref.solver = TubeSolver::Ipopt;
+    ref.tol = 1e-10;  // the reference: IPOPT converged tightly
+    TubeSettings st = ts;
+    st.solver = TubeSolver::Structured;
+    st.structured_tol = 1e-10;  // both converged tightly: the comparison is of the optima
+    const auto t0 = std::chrono::steady_clock::now();
+    const TubeSolution a = solveTubeProgram(p, tp, ref);
+    const auto t1 = std::chrono::steady_clock::now();
+    const TubeSolution b = solveTubeProgram(p, tp, st);
+    time_a += std::chrono::duration<double>(t1 - t0).count();
+    time_b += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (std::getenv("IPM_DEBUG")) {
+      std::printf("%d N=%d %s(%d) %.4f s, %s(%d) %.4f s\n", t, n, toString(a.status), a.iterations,
+                  std::chrono::duration<double>(t1 - t0).count(), toString(b.status), b.iterations,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    }
+    
+    SCOPED_TRACE("instance " + std::to_string(t) + ", N = " + std::to_string(n) + ", IPOPT: " + toString(a.status) +
+                 " " + a.message + "; structured: " + toString(b.status) + " " + b.message);
+    if (a.status == SolveStatus::Solved) {
+      ++solved;
+      its_a += a.iterations;
+      its_b += b.iterations;
+      ASSERT_TRUE(usable(b.status));
+      structured_inaccurate += b.status == SolveStatus::Inaccurate;
+      // 1e-6 relative, or 1e-9 of the scaled objective (where 1 is a 1-degree deviation along the whole path)
+      // when the optimum is nearly zero
+      double wsum = 0;
+      for (int k = 0; k < n; ++k) wsum += tp.delta[k] / std::sqrt(tp.energy[k]);
+      ASSERT_NEAR(b.objective, a.objective, 1e-6 * a.objective + 1e-9 * wsum * kDeg * kDeg);
+      // the solved tube bounds are outer bounds, free where no theta row binds; the tube the planner reports
+      // is the tight one propagated from i_w, unique with it
+      std::vector<double> alo, ahi, blo, bhi;
+      tightTube(p, tp, a.iw, &alo, &ahi);
+      tightTube(p, tp, b.iw, &blo, &bhi);
+      for (int k = 0; k <= n; ++k) {
+        // i_w at the last two points is not unique: only the tube at the last point, outside the objective,
+        // depends on them, so neither is compared, nor that last tube
+        if (k == n) continue;
+        if (k < n - 1) {
+          ASSERT_NEAR(b.iw[k], a.iw[k], 1e-4 * kDeg) << "k = " << k;
+        }
+        ASSERT_NEAR(bhi[k], ahi[k], 1e-4 * kDeg) << "k = " << k;
+        ASSERT_NEAR(blo[k], alo[k], 1e-4 * kDeg) << "k = " << k;
+        ASSERT_NEAR(bhi[k] - blo[k], ahi[k] - alo[k], 1e-6 * kDeg) << "k = " << k;
+      }
+    } else if (a.status == SolveStatus::Infeasible) {
+      ++infeasible;
+      ASSERT_EQ(b.status, SolveStatus::Infeasible);
+      EXPECT_NE(b.message.find("step k = "), std::string::npos);
+    } else {
+      ++other;
+    }
+  }
+  // the generator must exercise both outcomes, and IPOPT must decide almost every instance
+  EXPECT_GE(solved, instances / 3);
+  EXPECT_GE(infeasible, instances / 20);
+  EXPECT_LE(other, instances / 50);
+  EXPECT_LE(structured_inaccurate, instances / 50);
+  std::printf("generated tube programs: %d solved (IPOPT %d, structured %d iterations; %d only to the acceptable "
+              "tolerance), %d infeasible, %d undecided by IPOPT; %.3f s in IPOPT, %.3f s structured\n", solved, its_a, its_b,
+              structured_inaccurate, infeasible, other, time_a, time_b);
+}
+
+}  // namespace
+}  // namespace tiltwing
