@@ -120,12 +120,31 @@ void readTube(YamlMap m, TubeSettings* s) {
   s->alpha_e_max = m.number("alpha_e_max_deg", s->alpha_e_max / kDeg, 0.1, 90) * kDeg;
   s->thrust_limit = m.boolean("thrust_limit", s->thrust_limit);
   s->exact_tilt_step = m.string("tilt_step", "paper", {"paper", "exact"}) == "exact";
+  s->solver = m.string("solver", "ipopt", {"ipopt", "structured"}) == "structured" ? TubeSolver::Structured
+                                                                                      : TubeSolver::Ipopt;
   s->refit_half_width = m.number("refit_half_width_deg", s->refit_half_width / kDeg, 0.01, 90) * kDeg;
   if (m.has("iw_final_deg")) {
     s->has_iw_final = true;
     s->iw_final = m.number("iw_final_deg", 0, -180, 180) * kDeg;
   }
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 100000));
+  s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
+  s->print_level = static_cast<int>(m.integer("print_level", s->print_level, 0, 12));
+  m.finish();
+}
+
+void readRefine(YamlMap m, RefineSettings* s) {
+  s->enabled = m.boolean("enabled", s->enabled);
+  s->path_band_m = m.number("path_band_m", s->path_band_m, 1e-3, 1e4);
+  s->path_weight = m.number("path_weight", s->path_weight, 0, 1e6);
+  s->input_margin = m.number("input_margin", s->input_margin, 0, 0.9);
+  s->alpha_e_margin = m.number("alpha_e_margin_deg", s->alpha_e_margin / kDeg, 0, 89) * kDeg;
+  s->gamma_max = m.number("gamma_max_deg", s->gamma_max / kDeg, 0.1, 90) * kDeg;
+  s->torque_rate_weight = m.number("torque_rate_weight", s->torque_rate_weight, 0, 1e6);
+  s->thrust_rate_weight = m.number("thrust_rate_weight", s->thrust_rate_weight, 0, 1e6);
+  s->final_trim = m.boolean("final_trim", s->final_trim);
+  s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 100000));
+  s->max_cpu_s = m.number("max_cpu_s", s->max_cpu_s, 0.01, 1e5);
   s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
   s->print_level = static_cast<int>(m.integer("print_level", s->print_level, 0, 12));
   m.finish();
@@ -175,6 +194,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   if (auto s = m.map("dc")) readDc(*s, &sc.planner.dc);
   if (auto s = m.map("tube")) readTube(*s, &sc.planner.tube);
   if (auto s = m.map("planner")) readLoop(*s, &sc.planner.loop);
+  if (auto s = m.map("refine")) readRefine(*s, &sc.planner.refine);
   if (auto s = m.map("output")) {
     sc.output.dir = s->string("dir", "");
     s->finish();

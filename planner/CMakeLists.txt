@@ -12,6 +12,7 @@ add_library(tiltwing_planner
   polynomial.cpp
   refinement.cpp
   refinement_nlp.cpp
+  refine_step.cpp
   speed_profile.cpp
   speed_profile_cuts.cpp
   speed_profile_lp.cpp

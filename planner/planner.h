@@ -12,6 +12,7 @@
 #include "planner/dc_decomposition.h"
 #include "planner/path.h"
 #include "planner/plan.h"
+#include "planner/refinement.h"
 #include "planner/solve_status.h"
 #include "planner/speed_profile.h"
 #include "planner/tube_program.h"
@@ -63,6 +64,7 @@ struct PlannerSettings {
   DcSettings dc;
   TubeSettings tube;
   LoopSettings loop;
+  RefineSettings refine;
 };
 
 /// One P2-double-dagger iteration as reported in summary.json.
@@ -98,10 +100,23 @@ struct PlanResult {
   double min_step = 0;
   double worst_step_gain = 0;            // min over k of 1 - delta_k f'_k / (m E_k) at the trim (< -1: unstable)
   DcDecomposition::TableReport dc_report;
+  // the stages: Algorithm 1, then the refinement when refine.enabled (the plan above is the last stage's)
+  SolveStatus algorithm1_status = SolveStatus::NumericalError;
+  std::string algorithm1_diagnosis;
+  double algorithm1_alt_gain = 0, algorithm1_alt_drop = 0;  // Algorithm 1's plan [m]
+  DynamicsResiduals algorithm1_residuals;  // (1)-(3) of Algorithm 1's plan
+  bool refined = false;                    // the plan is the refinement's
+  RefineResult refinement;                 // its outcome (its plan moved into `plan`)
+  DynamicsResiduals residuals;             // (1)-(3) of the plan written
 };
 
 /// Progress sink: one line per stage and per iteration.
 using PlanLog = std::function<void(const std::string&)>;
+
+/// The refinement step: Algorithm 1's plan in `res` becomes the start of the full-dynamics refinement, whose
+/// plan and status replace it when s.refine.enabled; records both stages' status and residuals either way.
+void refineStep(const AircraftParams& p, const Path& path, const BoundaryConditions& bc, const PlannerSettings& s,
+                PlanResult* res, const PlanLog& log = {});
 
 /// Runs Algorithm 1. Throws PlannerInputError for inconsistent input; solver outcomes are in status.
 PlanResult planTransition(const AircraftParams& p, const Path& path, const BoundaryConditions& bc,

@@ -15,6 +15,7 @@
 
 #include "planner/aerodynamics.h"
 #include "common/cancellation.h"
+#include "common/format.h"
 #include "planner/ipopt_status.h"
 #include "planner/longitudinal_dynamics.h"
 #include "planner/refinement_nlp.h"
@@ -25,12 +26,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 using Clock = std::chrono::steady_clock;
-
-std::string format(const char* f, double a, double b, double c, double d) {
-  char buf[256];
-  std::snprintf(buf, sizeof(buf), f, a, b, c, d);
-  return buf;
-}
 
 struct StageOutcome {
   SolveStatus status = SolveStatus::NumericalError;
@@ -51,6 +46,7 @@ StageOutcome solveStage(CollocationNlp* nlp, const RefineSettings& s) {
   o.SetNumericValue("tol", s.tol);
   o.SetNumericValue("constr_viol_tol", 1e-8);
   o.SetIntegerValue("max_iter", s.max_iter);
+  o.SetNumericValue("max_cpu_time", s.max_cpu_s);
   // the collocation rows are exact to the last digit at the solution; keep the bounds exact too
   o.SetNumericValue("bound_relax_factor", 0.0);
   if (const char* e = std::getenv("TW_PIVORD")) o.SetIntegerValue("mumps_pivot_order", std::atoi(e));
@@ -87,7 +83,7 @@ std::string worstRow(const CollocationNlp& nlp, const CollocationProblem& prob, 
   const char* name = nlp.rowName(wr, &k);
   const double t = x[nlp.tfIndex()] * prob.sigma[std::min<size_t>(k, prob.sigma.size() - 1)];
   return std::string("most violated: ") + name + " at node k = " + std::to_string(k) +
-         format(" (t = %.2f s, x = %.1f m, V = %.2f m/s), by %.3g", t, x[nlp.var(k, CollocationNlp::X)],
+         strprintf(" (t = %.2f s, x = %.1f m, V = %.2f m/s), by %.3g", t, x[nlp.var(k, CollocationNlp::X)],
                 x[nlp.var(k, CollocationNlp::V)], worst);
 }
 
@@ -199,12 +195,9 @@ RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const R
   prob.thrust_rate_weight = s.thrust_rate_weight;
   if (std::fabs(bc.gamma0) > prob.gamma_max || (s.final_trim && std::fabs(prob.gammaf) > prob.gamma_max)) {
     res.status = SolveStatus::Infeasible;
-    char buf[256];
-    std::snprintf(buf, sizeof(buf),
-                  "refine: the path's flight-path angle at an end (start %.3g deg, end %.3g deg) exceeds "
-                  "refine.gamma_max_deg = %.3g deg",
-                  bc.gamma0 * kDeg, prob.gammaf * kDeg, prob.gamma_max * kDeg);
-    res.diagnosis = buf;
+    res.diagnosis = strprintf("refine: the path's flight-path angle at an end (start %.3g deg, end %.3g deg) "
+                              "exceeds refine.gamma_max_deg = %.3g deg",
+                              bc.gamma0 * kDeg, prob.gammaf * kDeg, prob.gamma_max * kDeg);
     return res;
   }
 
@@ -259,16 +252,12 @@ RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const R
   const double tf_opt = z[nlp->tfIndex()];
   Plan& pl = res.plan;
   pl.resize(n + 1);
-  double arc = 0;
   for (int k = 0; k <= n; ++k) {
     const double* zk = z.data() + CollocationNlp::kVarsPerNode * k;
-    if (k > 0) {
-      const double* zp = zk - CollocationNlp::kVarsPerNode;
-      arc += std::hypot(zk[CollocationNlp::X] - zp[CollocationNlp::X], zk[CollocationNlp::Alt] - zp[CollocationNlp::Alt]);
-    }
-    pl.s[k] = arc;
     pl.t[k] = tf_opt * prob.sigma[k];
     pl.x[k] = zk[CollocationNlp::X];
+    // s is the path coordinate, as in Algorithm 1's plans: the path's arc length at the point's x
+    pl.s[k] = path.sAt(std::clamp(pl.x[k], 0.0, prob.xf));
     pl.alt[k] = zk[CollocationNlp::Alt];
     pl.v[k] = zk[CollocationNlp::V];
     pl.gamma[k] = zk[CollocationNlp::Gamma];
@@ -284,7 +273,8 @@ RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const R
   }
   nlp->costTerms(z.data(), &res.energy_term, &res.path_term, &res.regularisation);
   res.duration = tf_opt;
-  res.objective = res.energy_term + lim.time_weight * tf_opt + res.path_term + res.regularisation;
+  res.objective = res.energy_term + lim.time_weight * tf_opt;
+  res.cost = res.objective + res.path_term + res.regularisation;
   double sat_time = 0;
   for (int k = 0; k <= n; ++k) {
     res.max_path_dev = std::max(res.max_path_dev, std::fabs(pl.alt[k] - path.altitude(pl.x[k])));

@@ -27,6 +27,7 @@ struct RefineSettings {
   double thrust_rate_weight = 1e-3;  // adds w * sum ((T_{k+1} - T_k) / T_bar)^2 (regularisation)
   bool final_trim = true;          // end on the path's slope with the wing at rest (tilt rate 0)
   int max_iter = 1000;             // IPOPT iteration limit per stage
+  double max_cpu_s = 60;           // IPOPT CPU-time limit per stage [s]: a failing solve ends, never hangs
   double tol = 1e-8;               // IPOPT tolerance
   int print_level = 0;             // IPOPT output (0: none)
 };
@@ -58,7 +59,8 @@ struct RefineResult {
   SolveStatus status = SolveStatus::NumericalError;
   std::string diagnosis;             // the binding constraint and its location when not solved
   Plan plan;
-  double objective = 0;              // energy + w_t t_f + path term + regularisation
+  double objective = 0;              // energy + w_t t_f: the paper's cost, as P1 counts it
+  double cost = 0;                   // what IPOPT minimised: objective + path term + regularisation
   double energy_term = 0;            // integral tau V dt / P_bar, as P1 counts energy [s]
   double duration = 0;               // t_f [s]
   double path_term = 0;              // w * integral (alt - alt_path)^2 dt

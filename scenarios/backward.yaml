@@ -1,5 +1,11 @@
-# The practical backward transition a user starts from: paper_backward.yaml with the per-step DC
-# split (beyond the paper), which halves the model error of the tube at no measurable cost.
+# The practical backward transition a user starts from: the paper's manoeuvre (Table II, scenario 2) on a
+# climbing path, planned by Algorithm 1 and refined with the full dynamics (beyond the paper;
+# docs/planner.md, "The refinement stage"). Three choices differ from paper_backward.yaml:
+#  - the start is the trimmed cruise at 40 m/s (i_w = 3.57 deg, T = 316 N): with the paper's i_w = 0 the
+#    wing lifts only 3.8 kN of the 7.4 kN weight, and with the pitch held and the tilt torque limited the
+#    aircraft must first sink some 20 m below the path;
+#  - the path climbs H = 180 m, the climb paper_backward's Algorithm 1 plan flies (180.7 m);
+#  - one outer iteration: the refinement, not the gamma* <- gamma loop, makes the plan consistent.
 name: backward
 description: >
   Backward transition of the paper (scenario 2): V 40 -> 0.1 m/s, i_w(0) = 0 deg. On a level path no
@@ -9,7 +15,7 @@ aircraft: ../models/vahana.xml
 
 path:
   type: cosine_climb
-  height_m: 200            # H
+  height_m: 180            # H
   length_m: 500            # X, horizontal
 
 mesh:
@@ -21,7 +27,7 @@ mesh:
 boundary:                  # Table II, backward
   V0_mps: 40
   Vf_mps: 0.1
-  iw0_deg: 0
+  iw0_deg: 3.57            # the level trim at 40 m/s (Table II: 0)
   omega0_dps: 0
   gamma0_deg: 0
 
@@ -41,13 +47,25 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
   alpha_e_max_deg: 15
   thrust_limit: true
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5
 
 planner:
-  outer_max_iter: 2        # docs/paper-notes.md: met epsilon = 1 deg at its second iteration; later ones drift (2.4 deg at 4)
+  outer_max_iter: 1        # the refinement makes the plan consistent; a second P1 on H = 180 m is infeasible
   inner_max_iter: 3
   eps_deg: 1
   tube_eps_deg: 1.0e-4
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 12          # the torque-limited wing cannot follow the path's first curve at 40 m/s: 9.8 m
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg
+  gamma_max_deg: 40        # the path itself ends at a 29.5 deg climb
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  max_cpu_s: 120           # IPOPT CPU-time limit [s]

@@ -1,19 +1,14 @@
-# The practical forward transition a user starts from: the paper's manoeuvre (Table II) with three
-# measured changes from the faithful paper_forward.yaml (see docs/planner.md):
-#  - p1.start_jerk_mps3 (beyond the paper): the acceleration may grow from the initial trim value
-#    (1.69 m/s^2 at i_w = 75 deg) by at most 0.1 m/s^3. The paper's P1 commands 0.3 g at once, which
-#    the tilt torque limit (|M| <= 50 N m on J_w = 1100 kg m^2, 2.6 deg/s^2) cannot follow: the
-#    faithful plan climbs 33.8 m with T up to 8544 N.
-#  - tube.alpha_e_max_deg: 17 instead of 15. With 15 deg, level flight at 10-12 m/s exists only at
-#    0.29-0.3 g with alpha 29-35 deg, a corridor the torque-limited wing cannot enter from 75 deg
-#    without climbing; 16 deg is still infeasible, 17 deg opens it. The peak alpha_e is 16.95 deg.
-#    Result: a climb of 3.95 m (the paper: "about 4 m"), T <= 5305 N, t_f 21.3 s, +2.6% cost.
-#  - dc.mode: per_step splits f_k at each (E_k, tau_k) instead of the 32x32 table: the exact-f
-#    trajectory then leaves the tube by 0.016 deg instead of 0.029 deg, at no measurable cost.
+# The practical forward transition a user starts from: the paper's manoeuvre (Table II) at the paper's
+# limits (|alpha_e| <= 15 deg, |M| <= 50 N m, T <= T_bar), planned by Algorithm 1 and then refined with the
+# full dynamics (beyond the paper; docs/planner.md, "The refinement stage"). Algorithm 1 alone fixes the
+# speed profile on the path and ignores the tilt torque limit, so its plan cannot be flown level; the
+# refined plan obeys the equations of motion and keeps margins for the tracking controller.
+# Also beyond the paper: dc.mode per_step and tube.tilt_step exact (Algorithm 1's stages, measured in
+# docs/planner.md).
 name: forward
 description: >
-  Forward transition 0.5 -> 40 m/s from i_w = 75 deg on a level 500 m path, with a jerk-limited
-  start so that the wing's tilt can follow the speed profile, and |alpha_e| <= 17 deg.
+  Forward transition 0.5 -> 40 m/s from i_w = 75 deg on a level 500 m path at the paper's limits,
+  refined with the full dynamics so that the plan can be flown.
 aircraft: ../models/vahana.xml
 
 path:
@@ -38,7 +33,8 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
-  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
+                           # does not need it
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -49,7 +45,8 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
+  alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
@@ -59,3 +56,16 @@ planner:
   inner_max_iter: 3        # and at most 3 P2 iterations
   eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
   tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
+  torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
+  thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  tol: 1.0e-8              # IPOPT tolerance

@@ -7,12 +7,12 @@
 
 namespace tiltwing {
 
-/// RMS and worst residuals of (1) and (2) over the plan's steps, by finite differences of V and gamma
-/// against the right-hand sides at the step's start (inputs of step k), in units of g.
+/// RMS and worst residuals of (1) and (2) over the plan's steps in units of g, and of (3) in M_bar, in the
+/// plan's own discretisation (trapezoidal rule with the thrust linear between points, torque held per step).
 struct PlanConsistency {
   double vdot_rms_g = 0, vdot_max_g = 0;      // (1): dV/dt - (T cos a - D - m g sin gamma)/m
   double normal_rms_g = 0, normal_max_g = 0;  // (2): V dgamma/dt - (T sin a + L - m g cos gamma)/m
-  double t_vdot_max = 0;                      // time of the worst (1) residual [s]
+  double torque_rms = 0;                      // (3): J_w d2 i_w/dt2 - M, over M_bar
 };
 
 /// Residuals of a plan (time weighted over its steps).

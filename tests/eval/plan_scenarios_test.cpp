@@ -101,7 +101,10 @@ void expectWithinTableOne(const Plan& pl, double alpha_e_max) {
 
 TEST(PlanScenarios, PaperForwardMeetsBoundaryConditionsAndLimits) {
   const PlannedRun& r = planned("paper_forward");
-  ASSERT_EQ(r.res.status, SolveStatus::Solved) << r.res.diagnosis;
+  // one outer iteration leaves gamma 31 deg from the gamma* that P1 assumed: usable, not solved
+  ASSERT_EQ(r.res.status, SolveStatus::Inaccurate) << r.res.diagnosis;
+  EXPECT_NE(r.res.diagnosis.find("outer loop"), std::string::npos) << r.res.diagnosis;
+  EXPECT_FALSE(r.res.refined);
   const Plan& pl = r.res.plan;
   const size_t n = pl.size() - 1;
   EXPECT_NEAR(pl.v[0], 0.5, 1e-12);
@@ -176,21 +179,67 @@ TEST(PlanScenarios, PaperForwardReproducesTheReferenceClimb) {
   EXPECT_NEAR(r.res.max_thrust, 8544, 50);  // docs/paper-notes.md: max T 8,544 N with the thrust limit imposed
 }
 
-TEST(PlanScenarios, ForwardIsNearLevelWithTheTiltAwareStart) {
-  // the paper's claim (about 4 m) holds with the tilt-aware start and alpha_e <= 17 deg
+// RMS over the plan's steps, weighted by time, of (1)-(2) by the trapezoidal rule, the refined plan's own
+// convention (thrust linear between points), with the independent reference evaluation of the equations
+struct TrapezoidResidual {
+  double f1 = 0, f2 = 0;
+};
+TrapezoidResidual trapezoidResidual(const Plan& pl) {
+  TrapezoidResidual r;
+  double w = 0;
+  for (size_t k = 0; k + 1 < pl.size(); ++k) {
+    const double h = pl.t[k + 1] - pl.t[k];
+    const ref::Rates a = ref::eom(pl.v[k], pl.gamma[k], pl.alpha[k], pl.thrust[k], pl.torque[k]);
+    const ref::Rates b = ref::eom(pl.v[k + 1], pl.gamma[k + 1], pl.alpha[k + 1], pl.thrust[k + 1], pl.torque[k]);
+    const double e1 = ((pl.v[k + 1] - pl.v[k]) / h - 0.5 * (a.vdot + b.vdot)) / ref::kG;
+    const double vm = 0.5 * (pl.v[k] + pl.v[k + 1]);
+    const double e2 = vm * ((pl.gamma[k + 1] - pl.gamma[k]) / h - 0.5 * (a.gammadot + b.gammadot)) / ref::kG;
+    r.f1 += h * e1 * e1;
+    r.f2 += h * e2 * e2;
+    w += h;
+  }
+  r.f1 = std::sqrt(r.f1 / w);
+  r.f2 = std::sqrt(r.f2 / w);
+  return r;
+}
+
+// the refined plan's limits, margins included
+void expectWithinRefineLimits(const PlannedRun& r) {
+  const Plan& pl = r.res.plan;
+  const RefineSettings& rs = r.sc.planner.refine;
+  const Path path(r.sc.path);
+  for (size_t k = 0; k < pl.size(); ++k) {
+    EXPECT_LE(pl.thrust[k], (1 - rs.input_margin) * 8855 * (1 + 1e-6)) << "k = " << k;
+    EXPECT_LE(std::fabs(pl.torque[k]), (1 - rs.input_margin) * 50 * (1 + 1e-6)) << "k = " << k;
+    EXPECT_LE(std::fabs(pl.alpha_e[k]), r.sc.planner.tube.alpha_e_max - rs.alpha_e_margin + 1e-6) << "k = " << k;
+    EXPECT_LE(std::fabs(pl.gamma[k]), rs.gamma_max + 1e-9) << "k = " << k;
+    EXPECT_LE(std::fabs(pl.alt[k] - path.altitude(pl.x[k])), rs.path_band_m + 1e-6) << "k = " << k;
+  }
+}
+
+TEST(PlanScenarios, ForwardIsRefinedIntoAFlyableNearLevelPlan) {
+  // at the paper's limits (alpha_e <= 15 deg, no tilt-aware start): Algorithm 1 climbs some 34 m, the
+  // refinement brings the plan within a few metres of the level path and onto the equations of motion
   const PlannedRun& f = planned("forward");
   ASSERT_EQ(f.res.status, SolveStatus::Solved) << f.res.diagnosis;
-  const EomResidual e = eomResidual(f.res.plan);
-  std::printf("forward: climb %.2f m, drop %.2f m, max T %.0f N, t_f %.2f s, EOM RMS (1) %.4f (2) %.4f m g\n",
-              f.res.alt_gain, f.res.alt_drop, f.res.max_thrust, f.res.duration, e.f1, e.f2);
-  EXPECT_LT(f.res.alt_gain, 10);
-  EXPECT_LT(f.res.alt_drop, 10);
-  expectWithinTableOne(f.res.plan, 17 * kDeg);
-  // "a few percent of m g": the near-level plan's remaining gamma - gamma* and the omitted a2 drag
-  EXPECT_LT(e.f1, 0.05);
-  EXPECT_LT(e.f2, 0.01);
-  EXPECT_LT(e.m3, 0.05);
+  ASSERT_TRUE(f.res.refined);
+  EXPECT_NEAR(f.sc.planner.tube.alpha_e_max, 15 * kDeg, 1e-12);
+  EXPECT_EQ(f.sc.planner.p1.start_jerk, 0);
+  EXPECT_GT(f.res.algorithm1_alt_gain, 20);  // what the refinement removes
+  const TrapezoidResidual e = trapezoidResidual(f.res.plan);
+  std::printf("forward: max |alt - path| %.2f m (Algorithm 1: climb %.2f m), objective %.4f x P1, t_f %.2f s, "
+              "EOM RMS (1) %.2g (2) %.2g g, (3) %.2g M_bar\n",
+              f.res.refinement.max_path_dev, f.res.algorithm1_alt_gain,
+              f.res.refinement.objective / f.res.p1_objective, f.res.duration, e.f1, e.f2, f.res.residuals.torque_rms);
+  EXPECT_LE(e.f1, 0.005);
+  EXPECT_LE(e.f2, 0.005);
+  EXPECT_LE(f.res.residuals.torque_rms, 0.01);
+  EXPECT_LE(f.res.refinement.objective, 1.06 * f.res.p1_objective);
+  EXPECT_LE(f.res.refinement.max_path_dev, 5);
+  expectWithinTableOne(f.res.plan, 15 * kDeg);
+  expectWithinRefineLimits(f);
   EXPECT_NEAR(f.res.plan.v.back(), 40, 1e-6);
+  EXPECT_NEAR(f.res.plan.alt.back(), 0, 1e-6);  // the final altitude is on the path
 }
 
 TEST(PlanScenarios, PaperBackwardConvergesWithItsClimb) {
@@ -217,19 +266,26 @@ TEST(PlanScenarios, PaperBackwardConvergesWithItsClimb) {
   EXPECT_LE(r.res.max_gamma_dev, r.sc.planner.loop.eps_outer);
 }
 
-TEST(PlanScenarios, BackwardWithTheExactTiltStepSatisfiesEquationThree) {
+TEST(PlanScenarios, BackwardIsRefinedIntoAFlyablePlanWithThePapersClimb) {
   const PlannedRun& r = planned("backward");
   ASSERT_EQ(r.res.status, SolveStatus::Solved) << r.res.diagnosis;
+  ASSERT_TRUE(r.res.refined);
   const Plan& pl = r.res.plan;
   const size_t n = pl.size() - 1;
-  const EomResidual e = eomResidual(pl);
-  std::printf("backward: climb %.2f m, max alpha_e %.2f deg, EOM RMS (1) %.4f (2) %.5f m g, (3) %.5f M_bar\n",
-              pl.alt[n] - pl.alt[0], r.res.max_alpha_e / kDeg, e.f1, e.f2, e.m3);
+  const TrapezoidResidual e = trapezoidResidual(pl);
+  std::printf("backward: climb %.2f m, max |alt - path| %.2f m, objective %.4f x P1, max alpha_e %.2f deg, EOM RMS "
+              "(1) %.2g (2) %.2g g, (3) %.2g M_bar\n",
+              pl.alt[n] - pl.alt[0], r.res.refinement.max_path_dev, r.res.refinement.objective / r.res.p1_objective,
+              r.res.max_alpha_e / kDeg, e.f1, e.f2, r.res.residuals.torque_rms);
   expectWithinTableOne(pl, 15 * kDeg);
+  expectWithinRefineLimits(r);
   EXPECT_NEAR(pl.v[n], 0.1, 1e-6);
-  EXPECT_LT(e.f1, 0.05);
-  EXPECT_LT(e.f2, 0.01);
-  EXPECT_LT(e.m3, 0.01);
+  EXPECT_LE(e.f1, 0.005);
+  EXPECT_LE(e.f2, 0.005);
+  EXPECT_LE(r.res.residuals.torque_rms, 0.01);
+  EXPECT_LE(r.res.refinement.objective, 1.06 * r.res.p1_objective);
+  // paper_backward's Algorithm 1 plan climbs 180.7 m (docs/paper-notes.md): within 10%
+  EXPECT_NEAR(pl.alt[n] - pl.alt[0], 180.7, 18.07);
 }
 
 }  // namespace

@@ -93,8 +93,9 @@ Tracking simulated(const std::string& scenario, const std::string& plan_of, cons
   return t;
 }
 
-#define REQUIRE_SCENARIO(name)                                                                   \
-  if (!fileExists(kScenarios + name + ".yaml")) GTEST_SKIP() << "scenarios/" name ".yaml does not exist yet"
+// a shipped scenario the test is about; a renamed or removed one fails the test
+#define REQUIRE_SCENARIO(name) \
+  ASSERT_TRUE(fileExists(kScenarios + name + ".yaml")) << "scenarios/" name ".yaml is missing (renamed?)"
 
 // The plan's own speed inconsistency: the largest gap between its V and the speed its own inputs (T,
 // alpha) and flight-path angle give by (1), integrated along its path steps with the independent reference.
@@ -132,6 +133,18 @@ void expectCalmTracking(const std::string& name, double alt_bound = 2.0) {
   simulated(name, name, "open_loop");  // reported beside it
 }
 
+// a refined plan obeys (1)-(3): tvlqr in calm air keeps it within 0.5 m and 0.3 m/s, with the tilt
+// torque at its limit at most 5% of the time (the plan keeps a margin below the limits)
+void expectRefinedTracking(const std::string& name) {
+  const Tracking t = simulated(name, name, "tvlqr");
+  if (t.dir.empty()) return;
+  EXPECT_LE(t.get("max_alt_dev_m"), 0.5);
+  EXPECT_LE(t.get("max_speed_err_mps"), 0.3);
+  EXPECT_LE(std::abs(t.get("final_speed_err_mps")), 0.3);
+  EXPECT_LE(t.get("torque_saturation_fraction"), 0.05);
+  simulated(name, name, "open_loop");  // reported beside it
+}
+
 TEST(ScenarioReplay, PaperForwardTvlqrCalm) {
   // the faithful plan climbs 34 m with a speed 24 m/s off its inputs' (docs/planner.md): tvlqr is held to
   // 10 m of the planned altitude and to 60% of that gap, the 2 m cannot hold on this plan
@@ -141,7 +154,29 @@ TEST(ScenarioReplay, PaperForwardTvlqrCalm) {
 
 TEST(ScenarioReplay, ForwardTvlqrCalm) {
   REQUIRE_SCENARIO("forward");
-  expectCalmTracking("forward");
+  expectRefinedTracking("forward");
+}
+
+TEST(ScenarioReplay, BackwardTvlqrCalm) {
+  REQUIRE_SCENARIO("backward");
+  expectRefinedTracking("backward");
+}
+
+TEST(ScenarioReplay, PlanDynamicsScriptPassesRefinedPlansAndFailsAlgorithmOnes) {
+  // scripts/check_plan_dynamics.py reads plan.csv alone, with its own model of (1)-(3)
+  REQUIRE_SCENARIO("forward");
+  REQUIRE_SCENARIO("paper_forward");
+  std::string why;
+  const std::string refined = planned("forward", &why);
+  ASSERT_FALSE(refined.empty()) << why;
+  const std::string faithful = planned("paper_forward", &why);
+  ASSERT_FALSE(faithful.empty()) << why;
+  const std::string script = "/usr/bin/python3 '" + std::string(TILTWING_SOURCE_DIR) + "/scripts/check_plan_dynamics.py' ";
+  const std::string log = refined + ".dynamics.log";
+  EXPECT_EQ(runQuiet(script + "'" + refined + "/plan.csv'", log), 0) << slurp(log);
+  std::printf("forward plan.csv:\n%s", slurp(log).c_str());
+  EXPECT_EQ(runQuiet(script + "'" + faithful + "/plan.csv'", log), 1) << slurp(log);
+  std::printf("paper_forward plan.csv:\n%s", slurp(log).c_str());
 }
 
 TEST(ScenarioReplay, PaperBackwardTvlqrCalm) {
@@ -171,7 +206,9 @@ TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
   const Tracking cl = simulated("forward_gust", "forward", "tvlqr");
   const Tracking ol = simulated("forward_gust", "forward", "open_loop");
   if (cl.dir.empty() || ol.dir.empty()) return;
-  EXPECT_LE(cl.get("max_alt_dev_m"), 10.0);
+  std::printf("forward_gust: tvlqr max alt dev %.3f m (5.85 m on the plan before refinement), open loop %.3f m\n",
+              cl.get("max_alt_dev_m"), ol.get("max_alt_dev_m"));
+  EXPECT_LE(cl.get("max_alt_dev_m"), 5.85);
   EXPECT_LT(cl.get("max_alt_dev_m"), 0.5 * ol.get("max_alt_dev_m"));
   EXPECT_LT(cl.get("rms_path_dev_m"), 0.5 * ol.get("rms_path_dev_m"));
   // the gust was met: 5 m/s vertical at its peak
@@ -237,10 +274,10 @@ TEST(ScenarioReplay, PhysicalCheckScriptAgrees) {
   // one whose thrust column was misread by 10%
   REQUIRE_SCENARIO("forward_gust");
   REQUIRE_SCENARIO("forward");
-  if (std::system("python3 -c 'import csv' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is not available";
+  ASSERT_EQ(std::system("/usr/bin/python3 -c 'import csv' >/dev/null 2>&1"), 0) << "/usr/bin/python3 is missing";
   const Tracking t = simulated("forward_gust", "forward", "tvlqr");
   if (t.dir.empty()) return;
-  const std::string script = "python3 '" + std::string(TILTWING_SOURCE_DIR) + "/scripts/check_sim_physics.py' ";
+  const std::string script = "/usr/bin/python3 '" + std::string(TILTWING_SOURCE_DIR) + "/scripts/check_sim_physics.py' ";
   const std::string log = t.dir + ".check.log";
   EXPECT_EQ(runQuiet(script + "'" + t.dir + "/sim.csv'", log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("physical check passed"), std::string::npos) << slurp(log);
