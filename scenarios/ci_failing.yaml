@@ -1,11 +1,12 @@
 # A CI-style scenario whose checks are violated, on purpose: forward.yaml's plan flown open loop
-# (planned T and M only, no feedback). The open-loop replay sinks and climbs away from the plan
-# (measured: max alt dev 8.9 m, max alpha_e 18.3 deg, tube exit fraction ~1), so three of the five
-# checks fail and `tiltwing run` exits 1 with a FAIL table and, with --junit, a JUnit report that
-# lists them (tests/app/cli_run_test.cpp). The planning sections are forward.yaml's, copied.
+# (planned T and M only, no feedback). The refined plan obeys the equations of motion, so the open-loop
+# replay stays near it, but not within a tracking controller's bounds (measured: max alt dev 1.31 m,
+# max speed error 0.39 m/s, tube exit fraction ~1), so three of the five checks fail and
+# `tiltwing run` exits 1 with a FAIL table and, with --junit, a JUnit report that lists them
+# (tests/app/cli_run_test.cpp). The planning sections are forward.yaml's, copied.
 name: ci_failing
 description: >
-  forward.yaml's transition replayed open loop: checks on altitude, alpha_e and the tube fail.
+  forward.yaml's transition replayed open loop: checks on altitude, speed and the tube fail.
 
 aircraft: ../models/vahana.xml
 
@@ -31,7 +32,8 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
-  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
+                           # does not need it
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -42,7 +44,8 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
+  alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
@@ -52,6 +55,19 @@ planner:
   inner_max_iter: 3        # and at most 3 P2 iterations
   eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
   tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
+  torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
+  thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  tol: 1.0e-8              # IPOPT tolerance
 
 # ---- simulation: no feedback ----
 controller:
@@ -63,8 +79,8 @@ render:
   figures: false
 
 checks:
-  - max_alt_dev_m <= 5                # fails: open loop drifts ~9 m from the planned altitude
-  - max_alpha_e_deg <= 15             # fails: 18.3 deg flown
-  - tube_exit_fraction <= 0.01        # fails: gamma is outside the planned tube nearly all the time
-  - abs(final_speed_err_mps) <= 1     # passes: 0.5 m/s
-  - planner.duration_s <= 30          # passes: t_f 21.3 s
+  - max_alt_dev_m <= 0.5              # fails: open loop drifts 1.3 m from the planned altitude (tvlqr: 0.01 m)
+  - max_speed_err_mps <= 0.3          # fails: 0.39 m/s
+  - tube_exit_fraction <= 0.01        # fails: a refined plan's tube has zero width
+  - abs(final_speed_err_mps) <= 1     # passes: 0.39 m/s
+  - planner.duration_s <= 30          # passes: t_f 21.7 s

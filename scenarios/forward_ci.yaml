@@ -1,12 +1,10 @@
 # scenarios/forward.yaml as a CI gate: the same plan (the planning sections are forward.yaml's,
-# copied; keep them in step), tracked by the TVLQR in calm air, a short small video, and checks that
-# hold with margin on this machine (measured: max alt dev 1.71 m, RMS path dev 0.57 m, max speed
-# error 1.51 m/s, final speed error +0.05 m/s, max alpha_e 13.1 deg flown and 16.97 deg planned,
-# T <= 5304 N, tube excursion 0.016 deg). `tiltwing run scenarios/forward_ci.yaml --out DIR
+# copied; keep them in step), tracked by the TVLQR in calm air, a short small video, and checks on the
+# refined plan's tracking and on the plan itself. `tiltwing run scenarios/forward_ci.yaml --out DIR
 # --junit DIR/junit.xml` exits 0 when every check passes and 1 when one fails (docs/run.md).
 #
-# tube_exit_fraction is not gated here: the planned tube is 2e-5 deg wide (the paper's P2 shrinks it
-# to the plan itself), so any real flight is outside it almost all the time (0.9995 measured).
+# tube_exit_fraction is not gated here: a refined plan's tube columns have zero width (its gamma), so any
+# real flight is outside them.
 name: forward_ci
 description: >
   forward.yaml's transition (0.5 -> 40 m/s, level 500 m path) under TVLQR tracking in calm air,
@@ -36,7 +34,8 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
-  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
+                           # does not need it
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -47,7 +46,8 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
+  alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
@@ -57,6 +57,19 @@ planner:
   inner_max_iter: 3        # and at most 3 P2 iterations
   eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
   tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
+  torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
+  thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  tol: 1.0e-8              # IPOPT tolerance
 
 # ---- simulation ----
 controller:
@@ -72,11 +85,13 @@ render:
 
 # ---- pass/fail gates: METRIC OP NUMBER; unqualified names are looked up in tracking, then planner ----
 checks:
-  - max_alt_dev_m <= 2.5              # flown altitude within 2.5 m of the plan at the same time
-  - rms_path_dev_m <= 1               # RMS distance to the planned trajectory
-  - max_speed_err_mps <= 2.5
+  - max_alt_dev_m <= 0.5              # flown altitude within 0.5 m of the plan at the same time
+  - rms_path_dev_m <= 0.5             # RMS distance to the planned trajectory
+  - max_speed_err_mps <= 0.3
   - abs(final_speed_err_mps) <= 0.25  # arrives at 40 m/s
+  - torque_saturation_fraction <= 0.05  # the feedback keeps authority: the plan holds |M| <= 0.85 M_bar
   - max_alpha_e_deg <= 15             # tracking's: the flown effective angle of attack
-  - planner.max_alpha_e_deg <= 17.01  # the plan keeps its own bound (tube.alpha_e_max_deg: 17)
-  - planner.max_thrust_N <= 8855      # T_bar of models/vahana.xml
-  - planner.tube_excursion_deg <= 0.05
+  - planner.max_alpha_e_deg <= 13.01  # the plan keeps its own bound (15 deg less refine.alpha_e_margin_deg)
+  - planner.max_thrust_N <= 7527      # 0.85 T_bar of models/vahana.xml (refine.input_margin)
+  - planner.residuals.accel_rms_g <= 0.005   # the plan obeys (1): a controller can fly it
+  - planner.residuals.normal_rms_g <= 0.005  # and (2)

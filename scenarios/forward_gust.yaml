@@ -1,12 +1,12 @@
-# scenarios/forward.yaml (the practical forward transition) with a vertical 1 - cosine gust of 5 m/s
-# while the wing rotates. It blows down, towards the ground, the case that matters at
-# transition height; an updraft partly cancels the open-loop replay's own sink on this plan (open loop
-# 5.9 m from the planned altitude with an updraft, 9.5 m in calm air, 17.8 m with this downdraft). The planning sections are forward.yaml's, copied: wind does not
-# change the plan, only the simulation. Keep them in step with forward.yaml.
+# scenarios/forward.yaml (the practical forward transition, refined) with a vertical 1 - cosine gust of
+# 5 m/s while the wing rotates. It blows down, towards the ground, the case that matters at transition
+# height. Measured on the refined plan: tvlqr 4.86 m from the planned altitude at worst (5.85 m on the
+# plan before refinement), open loop 9.26 m (17.2 m before). The planning sections are forward.yaml's,
+# copied: wind does not change the plan, only the simulation. Keep them in step with forward.yaml.
 name: forward_gust
 description: >
-  The practical forward transition (0.5 -> 40 m/s, jerk-limited start, level 500 m path), simulated
-  through a vertical "1 - cosine" downdraft of 5 m/s whose edge is at x = 40 m (mid rotation).
+  The practical forward transition (0.5 -> 40 m/s, level 500 m path, refined), simulated through a
+  vertical "1 - cosine" downdraft of 5 m/s whose edge is at x = 40 m (mid rotation).
 
 aircraft: ../models/vahana.xml
 
@@ -32,7 +32,8 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
-  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
+                           # does not need it
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -43,7 +44,8 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
+  alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
@@ -53,6 +55,19 @@ planner:
   inner_max_iter: 3        # and at most 3 P2 iterations
   eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
   tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
+  torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
+  thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  tol: 1.0e-8              # IPOPT tolerance
 
 # ---- simulation (tiltwing sim; every key optional, defaults shown) ----
 sim:

@@ -36,7 +36,8 @@ p1:
   time_weight: 0.05        # w_t: smallest round value that removes the 230 m creep at V_min (docs/paper-notes.md)
   drag_device: 0           # d: no high-drag device in the forward transition
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
-  start_jerk_mps3: 0.1     # tilt-aware start: a(t) <= a_0 + 0.1 t (beyond the paper)
+  start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
+                           # does not need it
   solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
 
 dc:
@@ -47,7 +48,8 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
-  alpha_e_max_deg: 17      # 15 makes a level transition infeasible (see above); the wing is in the wake
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
+  alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
   refit_half_width_deg: 5  # window of the per-step quadratic refits of g_k, h_k
@@ -57,6 +59,19 @@ planner:
   inner_max_iter: 3        # and at most 3 P2 iterations
   eps_deg: 1               # epsilon of the outer test max |gamma* - gamma|
   tube_eps_deg: 1.0e-4     # the inner loop stops once the tube is this narrow
+
+refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
+  enabled: true
+  path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
+  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
+  torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
+  thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
+  final_trim: true         # end on the path's slope with the wing at rest
+  max_iter: 1000           # IPOPT iteration limit
+  tol: 1.0e-8              # IPOPT tolerance
 
 # ---- simulation: the nominal controller (designed once, on the nominal model, in still air) ----
 controller:
@@ -114,8 +129,15 @@ tune:
   failure_cost: 100        # a flight that does not finish
 
 # ---- failure criteria: each sample is judged by these (and must finish) ----
+# They judge the tracking, not the weather (docs/evaluation.md): speeds over the ground, since the
+# air-relative speed follows every gust; alpha_e only where the wing carries load (a thrust cut at
+# hover reads 80-90 deg at 0.2 Pa); the final speed averaged over the last second, not one sample.
+sim:
+  alpha_e_min_dynamic_pressure_pa: 20  # judge alpha_e where rho V_e^2 / 2 >= 20 Pa (the wing at 15 deg lifts 5% of m g)
+  final_speed_window_s: 1              # final speed: mean ground speed over the last 1 s
+
 checks:
-  - max_alt_dev_m <= 5                # flown altitude within 5 m of the plan at the same time
-  - max_speed_err_mps <= 3
-  - max_alpha_e_deg <= 18             # the plan's bound is 17 deg (tube.alpha_e_max_deg); 1 deg of margin
-  - abs(final_speed_err_mps) <= 1     # arrives within 1 m/s of 40 m/s
+  - max_alt_dev_m <= 5                    # flown altitude within 5 m of the plan at the same time
+  - max_ground_speed_err_mps <= 3         # ground speed within 3 m/s of the plan's at the same time
+  - max_loaded_alpha_e_deg <= 18          # 3 deg past the paper's 15 deg bound, wherever q_e >= 20 Pa
+  - abs(final_ground_speed_err_mps) <= 1  # arrives within 1 m/s of 40 m/s (mean over the last second)

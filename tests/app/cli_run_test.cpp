@@ -161,7 +161,11 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   for (const auto& s : run_obj.at("stages")) {
     stages.push_back(s.at("stage"));
     EXPECT_EQ(s.at("status"), "ok");
-    EXPECT_GE(s.at("wall_s").get<double>(), 0);
+    EXPECT_GT(s.at("wall_s").get<double>(), 0) << s.at("stage");
+    // the plan stage's wall time includes the planner's own
+    if (s.at("stage") == "plan") {
+      EXPECT_GE(s.at("wall_s").get<double>(), j.at("planner").at("time_s").at("total").get<double>() * (1 - 1e-9));
+    }
   }
   EXPECT_EQ(stages, (std::vector<std::string>{"plan", "sim", "video", "figures", "summary"}));
   EXPECT_EQ(j.at("checks").at("verdict"), "pass");
@@ -215,7 +219,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   const std::string junit = dir_ + "/reports/junit.xml";  // the folder does not exist yet
   const CliResult r = run("run " + kSource + "/scenarios/ci_failing.yaml --out " + out_ + " --junit " + junit);
   ASSERT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("FAIL   tracking.max_alt_dev_m <= 5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("FAIL   tracking.max_alt_dev_m <= 0.5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("PASS   planner.duration_s <= 30"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("verdict: FAIL (3 of 5 checks failed)"), std::string::npos) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));  // render off
@@ -228,7 +232,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   EXPECT_EQ(c.at("verdict"), "fail");
   EXPECT_EQ(c.at("failed"), 3);
   const double alt_dev = j.at("tracking").at("max_alt_dev_m");
-  EXPECT_GT(alt_dev, 5);
+  EXPECT_GT(alt_dev, 0.5);
   EXPECT_DOUBLE_EQ(c.at("results")[0].at("value").get<double>(), alt_dev);
   EXPECT_EQ(j.at("artifacts").at("junit"), junit);
 
@@ -238,7 +242,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   EXPECT_EQ(ju.failures, "3");
   EXPECT_EQ(ju.errors, "0");
   ASSERT_EQ(ju.names.size(), 5u);
-  EXPECT_EQ(ju.names[0], "max_alt_dev_m <= 5 [tracking.max_alt_dev_m]");
+  EXPECT_EQ(ju.names[0], "max_alt_dev_m <= 0.5 [tracking.max_alt_dev_m]");
   char measured[64];
   std::snprintf(measured, sizeof(measured), "tracking.max_alt_dev_m: %.6g > 5", alt_dev);
   EXPECT_EQ(ju.failure_messages[0], measured);
