@@ -61,11 +61,13 @@ FailureCriteria failureCriteria(const Scenario& sc) {
     f.source = "scenario checks";
     return f;
   }
-  // documented in docs/evaluation.md: the altitude example, the paper's alpha_e bound
-  // (15 deg, Table I's stall margin) and arriving within 1 m/s of V_f
+  // documented in docs/evaluation.md: 5 m of altitude, the paper's alpha_e bound (15 deg, Table I's
+  // stall margin) where the wing carries load, and arriving within 1 m/s of V_f over the ground,
+  // averaged over the last second
   f.source = "default thresholds";
   const nlohmann::json schema = {{"tracking", trackingSummary(SimResult(), sc, "plan.csv")}};
-  const char* const defaults[] = {"max_alt_dev_m <= 5", "max_alpha_e_deg <= 15", "abs(final_speed_err_mps) <= 1"};
+  const char* const defaults[] = {"max_alt_dev_m <= 5", "max_loaded_alpha_e_deg <= 15",
+                                  "abs(final_ground_speed_err_mps) <= 1"};
   for (size_t i = 0; i < 3; ++i) {
     f.checks.push_back(parseCheck(defaults[i], "default", "batch failure[" + std::to_string(i) + "]", schema));
   }
@@ -158,6 +160,19 @@ double failureRate(const ControllerOutcome& o) {
   return o.failed.empty() ? 0 : static_cast<double>(f) / static_cast<double>(o.failed.size());
 }
 
+// share of samples that failed check k (an unfinished flight fails every check)
+double checkFailureRate(const ControllerOutcome& o, size_t k) {
+  long f = 0;
+  for (const auto& fc : o.failed_checks) f += std::find(fc.begin(), fc.end(), k) != fc.end();
+  return o.failed_checks.empty() ? 0 : static_cast<double>(f) / static_cast<double>(o.failed_checks.size());
+}
+
+double unfinishedRate(const ControllerOutcome& o) {
+  long f = 0;
+  for (const SampleRun& r : o.runs) f += r.status != SimStatus::Ok;
+  return o.runs.empty() ? 0 : static_cast<double>(f) / static_cast<double>(o.runs.size());
+}
+
 nlohmann::json distributionJson(const BatchSettings& b) {
   nlohmann::json j = nlohmann::json::object();
   if (b.gust.enabled) {
@@ -241,16 +256,24 @@ nlohmann::json batchSummary(const BatchReport& r) {
     c["completed"] = completed;
     c["failures"] = failures;
     c["failure_rate"] = jsonNumber(failureRate(o));
+    c["unfinished_rate"] = jsonNumber(unfinishedRate(o));
     c["status"] = status;
     // per check, and per metric (the checks on it)
     nlohmann::json checks = nlohmann::json::array();
     std::map<std::string, std::vector<size_t>> by_metric;
     for (size_t k = 0; k < r.criteria.checks.size(); ++k) {
-      long f = 0;
-      for (const auto& fc : o.failed_checks) f += std::find(fc.begin(), fc.end(), k) != fc.end();
+      long f = 0, only = 0;
+      for (size_t i = 0; i < o.failed_checks.size(); ++i) {
+        const std::vector<size_t>& fc = o.failed_checks[i];
+        const bool in = std::find(fc.begin(), fc.end(), k) != fc.end();
+        f += in;
+        // finished, and failed this check and no other
+        only += in && fc.size() == 1 && o.runs[i].status == SimStatus::Ok;
+      }
       checks.push_back({{"check", r.criteria.checks[k].text},
                         {"failures", f},
-                        {"failure_rate", jsonNumber(o.runs.empty() ? 0 : double(f) / o.runs.size())}});
+                        {"failure_rate", jsonNumber(checkFailureRate(o, k))},
+                        {"only_failure", only}});
       const std::string& metric = r.criteria.checks[k].metric;
       by_metric[metric.substr(metric.find('.') + 1)].push_back(k);
     }
@@ -319,6 +342,11 @@ std::string comparisonTable(const BatchReport& r) {
     t += "\n";
   };
   row("failure rate (" + r.criteria.source + ")", [](const ControllerOutcome& o) { return pct(failureRate(o)); });
+  // the failures split by criterion: a sample can fail several, so these need not add up
+  row("… did not finish", [](const ControllerOutcome& o) { return pct(unfinishedRate(o)); });
+  for (size_t k = 0; k < r.criteria.checks.size(); ++k) {
+    row("… fails " + r.criteria.checks[k].text, [&](const ControllerOutcome& o) { return pct(checkFailureRate(o, k)); });
+  }
   row("γ inside the planned tube, every row (literal)",
       [&](const ControllerOutcome& o) { return pct(containment(o, band).literal); });
   row("mean share of rows inside the tube", [&](const ControllerOutcome& o) { return pct(containment(o, band).time_inside); });

@@ -22,7 +22,7 @@ struct FailureCriteria {
 };
 
 /// The scenario's checks if it has any, else the default thresholds of docs/evaluation.md
-/// (max_alt_dev_m <= 5, max_alpha_e_deg <= 15, abs(final_speed_err_mps) <= 1).
+/// (max_alt_dev_m <= 5, max_loaded_alpha_e_deg <= 15, abs(final_ground_speed_err_mps) <= 1).
 FailureCriteria failureCriteria(const Scenario& sc);
 
 /// One controller's flights over the batch and their verdicts.

@@ -8,7 +8,8 @@ disjoint (and, with --seed S, that every row's seed is sample i's seed of batch 
 job ran with another seed), and prints per controller: the failure rate, the tube
 containment (literal, and within +-BAND deg where the plan is at V_ref >= the batch's floor; the
 band is judged from max_tube_excursion_deg and max_ground_tube_excursion_deg), and mean / p95 / max
-of the key metrics over the finished flights (the statistics of summary.json's batch object).
+of the key metrics over the finished flights (the statistics of summary.json's batch object), and
+the share of samples failing each check (from failed_checks).
 
 usage: merge_batch.py OUT.csv DIR_0/batch.csv DIR_1/batch.csv ... [--band 5] [--seed S]
 """
@@ -16,8 +17,9 @@ import csv
 import math
 import sys
 
-KEY = ["max_alt_dev_m", "rms_path_dev_m", "max_speed_err_mps", "max_alpha_e_deg", "max_tube_excursion_deg",
-       "max_ground_tube_excursion_deg", "saturation_fraction", "energy_J", "final_speed_err_mps"]
+KEY = ["max_alt_dev_m", "rms_path_dev_m", "max_speed_err_mps", "max_ground_speed_err_mps", "max_loaded_alpha_e_deg",
+       "max_tube_excursion_deg", "max_ground_tube_excursion_deg", "saturation_fraction", "energy_J",
+       "final_ground_speed_err_mps"]
 
 
 MASK = (1 << 64) - 1
@@ -105,7 +107,20 @@ def main(argv):
         ground = sum(float(r["max_ground_tube_excursion_deg"]) <= band for r in ok)
         print(f"  {c}: failure rate {failed / n:.1%} ({failed}/{n}), tube containment: literal {literal / n:.1%}, "
               f"within +-{band:g} deg {air / n:.1%} (air-relative), {ground / n:.1%} (over the ground)")
+        # the failures split by check (failed_checks: the texts, ';'-separated; an unfinished flight fails all)
+        checks = []
+        for r in rs:
+            for t in filter(None, r["failed_checks"].split(";")):
+                if t not in checks:
+                    checks.append(t)
+        if n > len(ok):
+            print(f"    did not finish: {(n - len(ok)) / n:.1%}")
+        for t in checks:
+            k = sum(t in r["failed_checks"].split(";") for r in rs)
+            print(f"    fails {t}: {k / n:.1%} ({k}/{n})")
         for k in KEY:
+            if k not in names:
+                continue
             v = [float(r[k]) for r in ok if math.isfinite(float(r[k]))]
             if v:
                 print(f"    {k}: mean {sum(v) / len(v):.4g}, p95 {quantile(v, 0.95):.4g}, max {max(v):.4g}")

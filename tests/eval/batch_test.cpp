@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "eval/batch_report.h"
 #include "eval/batch_sampler.h"
 #include "eval/derivative_free.h"
 #include "eval/scenario.h"
@@ -93,6 +94,11 @@ TEST(BatchSection, BadSettingsNameTheKey) {
       {"tune: {weights: [along_m, foo]}", "tune.weights"},
       {"tune: {cost: {bogus_metric: 1}}", "tune.cost.bogus_metric"},
       {"tune: {algorithm: nelder_mead}", "tune.algorithm"},
+      // the judging settings of the tracking metrics
+      {"sim: {alpha_e_min_dynamic_pressure_pa: -1}", "sim.alpha_e_min_dynamic_pressure_pa"},
+      {"sim: {alpha_e_min_dynamic_pressure_pa: high}", "sim.alpha_e_min_dynamic_pressure_pa"},
+      {"sim: {final_speed_window_s: 61}", "sim.final_speed_window_s"},
+      {"sim: {final_speed_windows: 1}", "sim.final_speed_windows"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf(shortScenario(c.batch + "\n"));
@@ -264,6 +270,95 @@ TEST(DerivativeFree, NeverReturnsWorseThanTheStart) {
   EXPECT_THROW(minimizeDerivativeFree(f, {2, 0}, {-1, -1}, {1, 1}, s), std::invalid_argument);
 }
 
+// ---- the failure criteria ----
+
+TEST(BatchCriteria, JudgingSettingsAreRead) {
+  const Scenario d = parseScenario(shortScenario(""), "plain.yaml");
+  EXPECT_EQ(d.sim.metrics.alpha_e_min_q_pa, 20);
+  EXPECT_EQ(d.sim.metrics.final_speed_window_s, 1);
+  const Scenario sc =
+      parseScenario(shortScenario("sim: {alpha_e_min_dynamic_pressure_pa: 0, final_speed_window_s: 2.5}\n"), "s.yaml");
+  EXPECT_EQ(sc.sim.metrics.alpha_e_min_q_pa, 0);
+  EXPECT_EQ(sc.sim.metrics.final_speed_window_s, 2.5);
+}
+
+// a finished flight with metrics that pass the default thresholds
+SampleRun passingRun() {
+  SampleRun r;
+  r.metrics.max_alt_dev_m = 1;
+  r.metrics.max_alpha_e_deg = r.metrics.max_loaded_alpha_e_deg = 10;
+  r.metrics.final_speed_err_mps = r.metrics.final_ground_speed_err_mps = 0.2;
+  return r;
+}
+
+TEST(BatchCriteria, DefaultsJudgeLoadedAlphaEAndTheMeanGroundSpeed) {
+  const Scenario sc;
+  const FailureCriteria f = failureCriteria(sc);
+  EXPECT_EQ(f.source, "default thresholds");
+  ASSERT_EQ(f.checks.size(), 3u);
+  EXPECT_EQ(f.checks[1].metric, "tracking.max_loaded_alpha_e_deg");
+  EXPECT_EQ(f.checks[2].metric, "tracking.final_ground_speed_err_mps");
+  ControllerOutcome o;
+  o.controller = "tvlqr";
+  // a thrust cut at hover: 85 deg on an unloaded wing, 10 deg where it carries load: not a failure
+  o.runs.push_back(passingRun());
+  o.runs[0].metrics.max_alpha_e_deg = 85;
+  // the same 85 deg on a loaded wing: a failure
+  o.runs.push_back(passingRun());
+  o.runs[1].metrics.max_alpha_e_deg = o.runs[1].metrics.max_loaded_alpha_e_deg = 85;
+  // one gusty sample of air speed at the end, the ground speed on target: not a failure
+  o.runs.push_back(passingRun());
+  o.runs[2].metrics.final_speed_err_mps = 2.5;
+  // arriving 1.5 m/s slow over the ground: a failure
+  o.runs.push_back(passingRun());
+  o.runs[3].metrics.final_ground_speed_err_mps = -1.5;
+  judgeOutcome(f, sc, &o);
+  EXPECT_EQ(o.failed, (std::vector<bool>{false, true, false, true}));
+  EXPECT_EQ(o.failed_checks[1], (std::vector<size_t>{1}));
+  EXPECT_EQ(o.failed_checks[3], (std::vector<size_t>{2}));
+}
+
+TEST(BatchCriteria, FailuresAreSplitByCheck) {
+  Scenario sc;
+  sc.name = "split";
+  BatchReport r;
+  r.scenario = &sc;
+  r.criteria = failureCriteria(sc);
+  r.samples.resize(4);
+  for (size_t i = 0; i < r.samples.size(); ++i) r.samples[i].index = static_cast<long>(i);
+  ControllerOutcome o;
+  o.controller = "tvlqr";
+  o.runs.assign(4, passingRun());
+  o.runs[1].metrics.max_alt_dev_m = 7;                                  // altitude only
+  o.runs[2].metrics.max_alt_dev_m = 6;                                  // altitude and alpha_e
+  o.runs[2].metrics.max_loaded_alpha_e_deg = 20;
+  o.runs[3].status = SimStatus::Diverged;                               // fails every check
+  judgeOutcome(r.criteria, sc, &o);
+  r.outcomes.push_back(o);
+
+  const nlohmann::json b = batchSummary(r);
+  const nlohmann::json& pc = b.at("per_controller").at("tvlqr");
+  EXPECT_DOUBLE_EQ(pc.at("failure_rate").get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(pc.at("unfinished_rate").get<double>(), 0.25);
+  const nlohmann::json& checks = pc.at("checks");
+  ASSERT_EQ(checks.size(), 3u);
+  EXPECT_EQ(checks[0].at("check"), "max_alt_dev_m <= 5");
+  EXPECT_EQ(checks[0].at("failures"), 3);
+  EXPECT_DOUBLE_EQ(checks[0].at("failure_rate").get<double>(), 0.75);
+  EXPECT_EQ(checks[0].at("only_failure"), 1);  // sample 1; sample 2 failed alpha_e too, 3 did not finish
+  EXPECT_EQ(checks[1].at("failures"), 2);
+  EXPECT_EQ(checks[1].at("only_failure"), 0);
+  EXPECT_EQ(checks[2].at("failures"), 1);
+  EXPECT_DOUBLE_EQ(pc.at("metrics").at("max_loaded_alpha_e_deg").at("failure_rate").get<double>(), 0.5);
+
+  const std::string t = comparisonTable(r);
+  EXPECT_NE(t.find("| failure rate (default thresholds) | 75.0% |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| … did not finish | 25.0% |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| … fails max_alt_dev_m <= 5 | 75.0% |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| … fails max_loaded_alpha_e_deg <= 15 | 50.0% |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| … fails abs(final_ground_speed_err_mps) <= 1 | 25.0% |"), std::string::npos) << t;
+}
+
 // ---- the commands ----
 
 class BatchCli : public ::testing::Test {
@@ -319,8 +414,9 @@ TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
   EXPECT_EQ(b.at("failure_criteria").at("source"), "default thresholds");
   for (const char* c : {"open_loop", "tvlqr"}) {
     const nlohmann::json& pc = b.at("per_controller").at(c);
-    EXPECT_GE(pc.at("failure_rate").get<double>(), 0);
-    EXPECT_LE(pc.at("failure_rate").get<double>(), 1);
+    const double rate = pc.at("failure_rate").get<double>();
+    EXPECT_TRUE(rate >= 0 && rate <= 1) << rate;
+    EXPECT_DOUBLE_EQ(4 * rate, std::round(4 * rate)) << "a failure rate over 4 samples is a multiple of 1/4";
     const nlohmann::json& t = pc.at("tube_containment");
     for (const char* k : {"literal_fraction", "band_fraction", "ground_band_fraction", "mean_time_inside_fraction"}) {
       EXPECT_TRUE(t.at(k).is_number()) << k;
@@ -337,6 +433,21 @@ TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
     EXPECT_EQ(::stat((dir_ + "/full/figures/" + f + ".png").c_str(), &st), 0) << f;
   }
   EXPECT_NE(slurp(dir_ + "/full/comparison.md").find("| failure rate"), std::string::npos);
+  // the failures split by check, in the summary, the table and batch.csv
+  for (const char* c : {"open_loop", "tvlqr"}) {
+    const nlohmann::json& checks = b.at("per_controller").at(c).at("checks");
+    ASSERT_EQ(checks.size(), 3u);
+    for (const nlohmann::json& k : checks) EXPECT_TRUE(k.at("failure_rate").is_number()) << k;
+  }
+  const std::string table = slurp(dir_ + "/full/comparison.md");
+  EXPECT_NE(table.find("| … fails max_loaded_alpha_e_deg <= 15 |"), std::string::npos) << table;
+  EXPECT_NE(r.err.find("| … fails abs(final_ground_speed_err_mps) <= 1 |"), std::string::npos);  // printed
+  const std::string csv = slurp(dir_ + "/full/batch.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* col : {"failed_checks", "max_ground_speed_err_mps", "max_loaded_alpha_e_deg", "low_q_fraction",
+                          "final_ground_speed_err_mps"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
 }
 
 TEST_F(BatchCli, BadInputExitsTwoNamingTheKey) {
@@ -371,7 +482,7 @@ TEST_F(BatchCli, TuningNeverWorsensTheCostAndItsYamlIsIncluded) {
   std::ofstream(dir_ + "/with_tuned.yaml") << shortScenario(kBatch, "include: tuned.yaml\n");
   const Scenario sc = loadScenario(dir_ + "/with_tuned.yaml");
   const YAML::Node y = YAML::LoadFile(yaml);
-  EXPECT_EQ(sc.controller.type, ControllerType::Tvlqr);
+  EXPECT_EQ(sc.controller.type, ControllerType{"tvlqr"});
   EXPECT_DOUBLE_EQ(sc.controller.weights.along_m, y["controller"]["weights"]["along_m"].as<double>());
   EXPECT_DOUBLE_EQ(sc.controller.weights.torque_Nm, y["controller"]["weights"]["torque_Nm"].as<double>());
 }
