@@ -8,9 +8,13 @@
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <random>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+
 #include "eval/scenario.h"
+#include "planner/block_tridiagonal.h"
 #include "planner/planner.h"
 #include "sim/aircraft_loader.h"
 
@@ -24,6 +28,66 @@ struct Row {
   std::vector<int> ipopt;  // IPOPT iterations per P2 iteration
   std::string status;
 };
+
+// one KKT factorisation and solve of the structured solver's shape (8 x 8 blocks: 6 variables and 2
+// equality rows per step), against Eigen's SimplicialLDLT on the same matrix in banded order
+void kktMicroBenchmark() {
+  using namespace tiltwing;
+  constexpr int NB = 8, NX = 6;
+  std::printf("KKT factorisation + solve (blocks of %d, best of 20):\n%6s %12s %12s %10s %14s\n", NB, "N",
+              "block [ms]", "GFlop/s", "Mflop", "SimplicialLDLT");
+  for (int n : {1000, 8000}) {
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> d(-1, 1);
+    BlockTridiagonalLdlt<NB> kkt;
+    kkt.resize(n + 1);
+    std::vector<Eigen::Triplet<double>> trip;
+    for (int k = 0; k <= n; ++k) {
+      Eigen::Matrix<double, NB, NB> a = Eigen::Matrix<double, NB, NB>::Zero();
+      Eigen::Matrix<double, NX, NX> r = Eigen::Matrix<double, NX, NX>::NullaryExpr([&]() { return d(rng); });
+      a.topLeftCorner<NX, NX>() = r * r.transpose() + 3 * Eigen::Matrix<double, NX, NX>::Identity();
+      a.bottomRightCorner<2, 2>() = -1e-9 * Eigen::Matrix2d::Identity();
+      Eigen::Matrix<double, 2, NX> j = Eigen::Matrix<double, 2, NX>::NullaryExpr([&]() { return d(rng); });
+      a.bottomLeftCorner<2, NX>() = j;
+      a.topRightCorner<NX, 2>() = j.transpose();
+      kkt.diag(k) = a;
+      for (int i = 0; i < NB; ++i)
+        for (int c = 0; c <= i; ++c) trip.emplace_back(NB * k + i, NB * k + c, a(i, c));
+      if (k < n) {
+        Eigen::Matrix<double, NB, NB> b = Eigen::Matrix<double, NB, NB>::Zero();
+        b.topLeftCorner<NX, NX>() = 0.1 * Eigen::Matrix<double, NX, NX>::NullaryExpr([&]() { return d(rng); });
+        b.topRightCorner<NX, 2>() = Eigen::Matrix<double, NX, 2>::NullaryExpr([&]() { return d(rng); });
+        kkt.sub(k) = b;
+        for (int i = 0; i < NB; ++i)
+          for (int c = 0; c < NB; ++c)
+            if (b(i, c) != 0) trip.emplace_back(NB * (k + 1) + i, NB * k + c, b(i, c));
+      }
+    }
+    BlockTridiagonalLdlt<NB>::Vecs x(n + 1, BlockTridiagonalLdlt<NB>::Vec::Ones());
+    double best = 1e9;
+    for (int rep = 0; rep < 20; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (!kkt.factorize(NX)) std::printf("  factorisation failed\n");
+      kkt.solve(x.data());
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    Eigen::SparseMatrix<double> sp(NB * (n + 1), NB * (n + 1));
+    sp.setFromTriplets(trip.begin(), trip.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt;
+    ldlt.analyzePattern(sp);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Ones(NB * (n + 1));
+    double best_sp = 1e9;
+    for (int rep = 0; rep < 20; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ldlt.factorize(sp);
+      Eigen::VectorXd y = ldlt.solve(rhs);
+      best_sp = std::min(best_sp, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    const double flops = BlockTridiagonalLdlt<NB>::factorFlops(n + 1) + BlockTridiagonalLdlt<NB>::solveFlops(n + 1);
+    std::printf("%6d %12.3f %12.2f %10.2f %11.3f ms\n", n, best * 1e3, flops / best * 1e-9, flops * 1e-6,
+                best_sp * 1e3);
+  }
+}
 
 }  // namespace
 
@@ -51,13 +115,16 @@ int main(int argc, char** argv) {
   const AircraftParams params = loadAircraftParams(sc.aircraft);
   const Path path(sc.path);
   std::printf("planner_bench: %s, %d repeat(s) per size (best of), wall times in seconds\n", sc.name.c_str(), repeat);
-  std::vector<Row> rows;
+  kktMicroBenchmark();
+  std::vector<Row> rows, rows_ipopt;
   for (long n : sizes) {
+   for (int solver = 0; solver < 2; ++solver) {
     Row best;
     for (int r = 0; r < repeat; ++r) {
       PlannerSettings s = sc.planner;
       s.mesh.steps = n;
       s.mesh.step_m = 0;
+      s.tube.solver = solver == 0 ? TubeSolver::Ipopt : TubeSolver::Structured;
       const PlanResult res = planTransition(params, path, sc.boundary, s);
       Row row;
       row.n = n;
@@ -72,9 +139,30 @@ int main(int argc, char** argv) {
       row.status = toString(res.status);
       if (r == 0 || row.total < best.total) best = row;
     }
-    rows.push_back(best);
+    (solver == 0 ? rows_ipopt : rows).push_back(best);
     std::fflush(stdout);
+   }
   }
+  // IPOPT against the structured solver, side by side
+  std::printf("\nP2 per iteration, IPOPT against the structured interior point (same run, same settings):\n");
+  std::printf("%6s %10s %6s %10s %6s %8s %10s %10s\n", "N", "IPOPT [s]", "its", "struct [s]", "its", "ratio",
+              "plan IPOPT", "plan struct");
+  for (size_t i = 0; i < rows.size() && i < rows_ipopt.size(); ++i) {
+    auto mean = [](const std::vector<double>& v) {
+      double m = 0;
+      for (double t : v) m += t;
+      return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+    };
+    auto its = [](const std::vector<int>& v) {
+      std::string o;
+      for (size_t j = 0; j < v.size(); ++j) o += (j ? "+" : "") + std::to_string(v[j]);
+      return o;
+    };
+    const double a = mean(rows_ipopt[i].p2), b = mean(rows[i].p2);
+    std::printf("%6ld %10.4f %6s %10.4f %6s %8.1f %10.3f %10.3f\n", rows[i].n, a, its(rows_ipopt[i].ipopt).c_str(), b,
+                its(rows[i].ipopt).c_str(), b > 0 ? a / b : 0.0, rows_ipopt[i].total, rows[i].total);
+  }
+  std::printf("(the tables below are the structured runs)\n");
   const Row* ref = nullptr;
   for (const auto& r : rows) {
     if (r.n == 1000) ref = &r;
