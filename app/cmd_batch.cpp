@@ -25,6 +25,7 @@
 #include "render/gl_context.h"
 #include "render/progress_bar.h"
 #include "sim/aircraft_loader.h"
+#include "sim/controller_registry.h"
 
 namespace tiltwing {
 
@@ -40,8 +41,8 @@ std::vector<ControllerType> parseControllerList(const std::string& list, const s
     const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     ControllerType t;
     if (!parseControllerType(name, &t)) {
-      throw UsageError("option " + option + ": unknown controller '" + name + "' (expected a comma-separated list of: "
-                       "open_loop, tvlqr)");
+      throw UsageError("option " + option + ": unknown controller '" + name + "' (expected a comma-separated list of: " +
+                       controllerNames() + ")");
     }
     if (!seen.insert(name).second) throw UsageError("option " + option + ": controller '" + name + "' given twice");
     out.push_back(t);
@@ -117,9 +118,6 @@ int runBatch(const std::vector<std::string>& args) {
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   ensureOutputDir(out);
-  // SIGINT stops the batch through the cooperative cancellation (common/cancellation.h): the
-  // samples and the planner poll for it, and every output is atomic, so an interrupted batch leaves
-  // the previous complete files or none and exits 130
 
   std::cerr << "[batch] " << sc.name << ": samples " << first << ".." << first + samples - 1 << ", seed " << seed
             << ", " << workerCount(threads, static_cast<size_t>(samples)) << " threads, controllers";

@@ -25,6 +25,7 @@
 #include "render/gl_context.h"
 #include "render/video_renderer.h"
 #include "sim/aircraft_loader.h"
+#include "sim/controller_registry.h"
 
 namespace tiltwing {
 
@@ -458,7 +459,7 @@ int runRun(const std::vector<std::string>& args) {
   if (cli.has("--controller")) {
     const std::string name = cli.value("--controller");
     if (!parseControllerType(name, &controller.type)) {
-      throw UsageError("unknown controller '" + name + "' (expected one of: open_loop, tvlqr)");
+      throw UsageError("unknown controller '" + name + "' (expected one of: " + controllerNames() + ")");
     }
   }
   const std::string out = cli.value("--out", sc.output.dir);

@@ -13,6 +13,7 @@
 #include "planner/path.h"
 #include "planner/plan_csv.h"
 #include "sim/aircraft_loader.h"
+#include "sim/controller_registry.h"
 
 namespace tiltwing {
 
@@ -25,7 +26,7 @@ int runSim(const std::vector<std::string>& args) {
   if (cli.has("--controller")) {
     const std::string name = cli.value("--controller");
     if (!parseControllerType(name, &controller.type)) {
-      throw UsageError("unknown controller '" + name + "' (expected one of: open_loop, tvlqr)");
+      throw UsageError("unknown controller '" + name + "' (expected one of: " + controllerNames() + ")");
     }
   }
   const Plan plan = readPlanCsv(plan_name);

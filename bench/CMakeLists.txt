@@ -19,3 +19,10 @@ target_compile_definitions(planner_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_
 add_executable(batch_bench batch_bench.cpp)
 target_link_libraries(batch_bench PRIVATE tiltwing_app)
 target_compile_definitions(batch_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# P1: the backends' wall time on the level forward problem for N = 1000 ... 10000
+add_executable(speed_profile_bench speed_profile_bench.cpp)
+target_link_libraries(speed_profile_bench PRIVATE tiltwing_planner)
+
+add_executable(refine_probe refine_probe.cpp)
+target_link_libraries(refine_probe PRIVATE tiltwing_planner)

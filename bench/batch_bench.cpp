@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   if (!plan) return 3;
   std::vector<std::unique_ptr<tw::TrackingDesign>> designs;
   tw::FlightJob job;
-  for (tw::ControllerType t : {tw::ControllerType::OpenLoop, tw::ControllerType::Tvlqr}) {
+  for (tw::ControllerType t : {tw::ControllerType{"open_loop"}, tw::ControllerType{"tvlqr"}}) {
     tw::ControllerSettings c = sc.controller;
     c.type = t;
     designs.push_back(tw::designController(model.get(), params, plan->plan, sc, c));

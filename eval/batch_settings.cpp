@@ -1,16 +1,13 @@
 #include "eval/batch_settings.h"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "common/format.h"
 
 namespace tiltwing {
 
 namespace {
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%g", v);
-  return buf;
-}
+std::string num(double v) { return strprintf("%g", v); }
 }  // namespace
 
 double Distribution::lowest() const {

@@ -74,7 +74,7 @@ TuneResult tuneController(const TuneProblem& p, const TuneSettings& t,
                           const std::function<void(int, double, double)>& on_evaluation) {
   TuneResult r;
   r.before = p.scenario->controller;
-  r.before.type = ControllerType::Tvlqr;
+  r.before.type = ControllerType{"tvlqr"};
   const size_t n = t.weights.size();
   const double span = std::log(t.range_factor);
   const std::vector<double> x0(n, 0.0), lo(n, -span), hi(n, span);

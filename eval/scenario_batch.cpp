@@ -16,6 +16,7 @@
 
 #include "eval/batch_metrics.h"
 #include "eval/scenario.h"
+#include "sim/controller_registry.h"
 
 namespace tiltwing {
 
@@ -138,7 +139,7 @@ void readBatch(YamlMap m, const WindSettings& wind, BatchSettings* b) {
     ControllerType t;
     if (!parseControllerType(c.value, &t)) {
       throw ScenarioError(c.where + ": key '" + m.path() + ".controllers': unknown controller '" + c.value +
-                          "' (expected one of: open_loop, tvlqr)");
+                          "' (expected one of: " + controllerNames() + ")");
     }
     if (!seen.insert(c.value).second) {
       throw ScenarioError(c.where + ": key '" + m.path() + ".controllers': controller '" + c.value + "' given twice");

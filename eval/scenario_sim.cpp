@@ -16,6 +16,7 @@
 #include <string>
 
 #include "eval/scenario.h"
+#include "sim/controller_registry.h"
 
 namespace tiltwing {
 
@@ -51,8 +52,10 @@ void readWeights(YamlMap m, TrackingWeights* w) {
 }
 
 void readController(YamlMap m, ControllerSettings* c) {
-  const std::string type = m.string("type", toString(c->type), {"open_loop", "tvlqr"});
-  parseControllerType(type, &c->type);
+  const std::string type = m.string("type", toString(c->type));
+  if (!parseControllerType(type, &c->type)) {
+    m.fail("type", "unknown value '" + type + "' (expected one of: " + controllerNames() + ")");
+  }
   c->rate_hz = m.number("rate_hz", c->rate_hz, 0.1, 10000);
   c->linearise_every = static_cast<int>(m.integer("linearise_every", c->linearise_every, 1, 1000));
   if (auto w = m.map("weights")) readWeights(*w, &c->weights);

@@ -9,6 +9,7 @@
 
 #include "eval/summary.h"
 #include "common/atomic_file.h"
+#include "common/format.h"
 #include "planner/path.h"
 #include "planner/plan_csv.h"
 #include "sim/aircraft_loader.h"
@@ -19,11 +20,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return strprintf("%.6g", v); }
 
 void requireClose(double plan_value, double scenario_value, double tol, const std::string& what,
                   const std::string& key, const Scenario& sc, const std::string& plan_name) {

@@ -21,6 +21,16 @@ size_t bracket(const std::vector<double>& v, double t) {
   return std::min(i, v.size() - 2);
 }
 
+// `to` at `v` on the increasing table `from` (both from 0), clamped to the table: linear within a cell,
+// because s, the integral of sqrt(1 + alt'^2), is nearly linear in x on the dense table
+double tableLookup(const std::vector<double>& from, const std::vector<double>& to, double v) {
+  if (v <= 0) return 0;
+  if (v >= from.back()) return to.back();
+  const size_t i = bracket(from, v);
+  const double t = (v - from[i]) / (from[i + 1] - from[i]);
+  return to[i] + t * (to[i + 1] - to[i]);
+}
+
 }  // namespace
 
 Path::Path(const PathSpec& spec) : spec_(spec) {
@@ -180,22 +190,9 @@ double Path::altitude(double x) const { return evalAlt(std::clamp(x, 0.0, xEnd()
 
 double Path::slopeAngle(double x) const { return std::atan(evalSlope(std::clamp(x, 0.0, xEnd()))); }
 
-double Path::xAt(double s) const {
-  if (s <= 0) return 0;
-  if (s >= s_.back()) return x_.back();
-  const size_t i = bracket(s_, s);
-  // refine with the local slope: s is the integral of sqrt(1+alt'^2), nearly linear on a cell
-  const double t = (s - s_[i]) / (s_[i + 1] - s_[i]);
-  return x_[i] + t * (x_[i + 1] - x_[i]);
-}
+double Path::xAt(double s) const { return tableLookup(s_, x_, s); }
 
-double Path::sAt(double x) const {
-  if (x <= 0) return 0;
-  if (x >= x_.back()) return s_.back();
-  const size_t i = bracket(x_, x);
-  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return s_[i] + t * (s_[i + 1] - s_[i]);
-}
+double Path::sAt(double x) const { return tableLookup(x_, s_, x); }
 
 double Path::crossTrack(double x, double alt, double* s_nearest) const {
   // coarse search on the dense table, then the signed perpendicular distance to the nearest chord

@@ -1,22 +1,22 @@
-// Turns MuJoCo's fatal errors into exceptions for the span of a scope.
+// Turns MuJoCo's fatal errors into GlError for the span of a scope.
 #pragma once
 
 #include <string>
 
+#include "sim/mujoco_messages.h"
+
 namespace tiltwing {
 
-/// While alive, a MuJoCo error (mju_error) throws GlError("MuJoCo: ...") instead of ending the
-/// process. mju_user_error is process-wide, so the previous handler is restored on exit.
+/// While alive, a MuJoCo error (mju_error) on this thread throws GlError("MuJoCo (what): ...")
+/// instead of ending the process. MuJoCo's hooks are owned by sim's MujocoMessageGuard; this scope is
+/// one such guard, so it nests with the simulator's guards in any order of lifetimes.
 class MjErrorScope {
  public:
   /// Installs the throwing handler; `what` prefixes messages (e.g. "mjr_makeContext").
   explicit MjErrorScope(std::string what);
-  ~MjErrorScope();
-  MjErrorScope(const MjErrorScope&) = delete;
-  MjErrorScope& operator=(const MjErrorScope&) = delete;
 
  private:
-  void (*previous_)(const char*);
+  MujocoMessageGuard guard_;
 };
 
 }  // namespace tiltwing

@@ -4,9 +4,11 @@ add_library(tiltwing_sim
   aerodynamics.cpp
   aircraft_indices.cpp
   aircraft_loader.cpp
+  controller_registry.cpp
   model_check.cpp
   model_perturbation.cpp
   mujoco_messages.cpp
+  open_loop_controller.cpp
   plan_consistency.cpp
   plan_reference.cpp
   sim_log.cpp
@@ -14,6 +16,7 @@ add_library(tiltwing_sim
   tracking_controller.cpp
   tracking_metrics.cpp
   tube_excursion.cpp
+  tvlqr_controller.cpp
   wind.cpp
 )
 target_include_directories(tiltwing_sim PUBLIC ${PROJECT_SOURCE_DIR})

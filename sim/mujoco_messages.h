@@ -3,6 +3,7 @@
 // so a simulation can report them as a status.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -21,7 +22,13 @@ class MujocoError : public std::runtime_error {
 /// Thread-safe; guards on one thread must be destroyed in reverse order of creation.
 class MujocoMessageGuard {
  public:
+  /// Called with the message of a MuJoCo error on this thread; must throw (e.g. a module's own error type).
+  using ErrorThrower = std::function<void(const char* msg)>;
+
   MujocoMessageGuard();
+  /// A guard whose errors `thrower` turns into exceptions, and which leaves warnings to the enclosing
+  /// guard (or to MuJoCo's printing): what a scope that only needs errors as exceptions wants.
+  explicit MujocoMessageGuard(ErrorThrower thrower);
   ~MujocoMessageGuard();
   MujocoMessageGuard(const MujocoMessageGuard&) = delete;
   MujocoMessageGuard& operator=(const MujocoMessageGuard&) = delete;
@@ -34,10 +41,14 @@ class MujocoMessageGuard {
   void clear();
 
  private:
+  void install();
   MujocoMessageGuard* prev_guard_;  // the thread's enclosing guard
+  ErrorThrower thrower_;            // empty: throw MujocoError
+  bool records_warnings_ = true;
   int warnings_ = 0;
   std::string first_;
   friend void mujocoWarningHook(const char* msg);
+  friend void mujocoErrorHook(const char* msg);
 };
 
 }  // namespace tiltwing

@@ -58,11 +58,14 @@ const Plan& checkedPlan(const Plan& plan) {
 }  // namespace
 
 TrackingDesign::TrackingDesign(const mjModel* nominal, const AircraftParams& params, const Plan& plan,
-                               const SimSettings& s, const ControllerSettings& cs)
+                               const SimSettings& s, const ControllerSettings& cs, const ControllerRegistry& registry)
     : ref_(checkedPlan(plan)),
       s_(s),
       ix_(findAircraftIndices(nominal, "model")),
-      controller_(cs, ref_, ix_, nominal) {
+      controller_(makeController({cs, ref_, ix_, nominal}, registry)) {
+  if (!controller_) {
+    throw SimInputError("unknown controller '" + cs.type.name + "' (expected one of: " + controllerNames(registry) + ")");
+  }
   if (!(s.log_hz > 0) || !(cs.rate_hz > 0)) throw SimInputError("log and control rates must be positive");
   MujocoMessageGuard messages;
   UniqueMjModel m(mj_copyModel(nullptr, nominal));
@@ -85,7 +88,7 @@ TrackingDesign::TrackingDesign(const mjModel* nominal, const AircraftParams& par
   AeroCallbackGuard callback(&ctx);
   const auto design_start = std::chrono::steady_clock::now();
   try {
-    if (!controller_.design(m.get(), t0 + n_steps_ * dt_, &message_)) {
+    if (!controller_->design(m.get(), t0 + n_steps_ * dt_, &message_)) {
       status_ = SimStatus::DesignFailed;
       return;
     }
@@ -116,7 +119,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
   }
   const SimSettings& s = design.settings();
   const AircraftIndices& ix = design.indices();
-  const TrackingController& controller = design.controller();
+  const Controller& controller = design.controller();
   const PlanReference& ref = design.reference();
   const Plan& plan = design.plan();
   const double dt = design.timestep();
@@ -172,7 +175,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
     for (long i = 0; i <= n_steps; ++i) {
       const double t = t0 + i * dt;
       if (i % steps_per_tick == 0) {
-        cmd = controller.compute(t, d);
+        cmd = controller.command(t, d);
         if (cmd.thrust < lo[0] || cmd.thrust > hi[0]) {
           cmd.thrust = std::clamp(cmd.thrust, lo[0], hi[0]);
           cmd.thrust_saturated = true;
@@ -285,7 +288,6 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
 
 SimResult simulate(const mjModel* model, const AircraftParams& params, const Plan& plan, const SimSettings& s,
                    const WindSettings& ws, const ControllerSettings& cs) {
-  if (ws.dryden.enabled && !(ws.dryden.sample_hz > 0)) throw SimInputError("the turbulence sample rate must be positive");
   const TrackingDesign design(model, params, plan, s, cs);
   SimResult res;
   Simulator sim(model, s);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "planner/plan.h"
 #include "sim/aircraft_indices.h"
 #include "sim/aircraft_loader.h"
+#include "sim/controller_registry.h"
 #include "sim/plan_consistency.h"
 #include "sim/plan_reference.h"
 #include "sim/sim_log.h"
@@ -69,8 +71,10 @@ class TrackingDesign {
   /// Designs `c` for `plan` on `nominal` (copied with the step of `s`; not modified). Throws
   /// SimInputError for inconsistent settings and ModelError for a model without the expected
   /// elements; a design that fails is reported by status() and message().
+  /// The controller is the one `registry` lists under c.type (SimInputError if none does).
   TrackingDesign(const mjModel* nominal, const AircraftParams& nominal_params, const Plan& plan,
-                 const SimSettings& s, const ControllerSettings& c);
+                 const SimSettings& s, const ControllerSettings& c,
+                 const ControllerRegistry& registry = controllerRegistry());
   TrackingDesign(const TrackingDesign&) = delete;
   TrackingDesign& operator=(const TrackingDesign&) = delete;
 
@@ -79,7 +83,7 @@ class TrackingDesign {
   const std::string& message() const { return message_; }
   const Plan& plan() const { return ref_.plan(); }
   const PlanReference& reference() const { return ref_; }
-  const TrackingController& controller() const { return controller_; }
+  const Controller& controller() const { return *controller_; }
   const SimSettings& settings() const { return s_; }
   const AircraftIndices& indices() const { return ix_; }
   double timestep() const { return dt_; }          // physics step [s]
@@ -96,7 +100,7 @@ class TrackingDesign {
   AircraftIndices ix_;
   double dt_ = 0;
   long steps_per_tick_ = 0, steps_per_log_ = 0, n_steps_ = 0;
-  TrackingController controller_;  // refers to ref_
+  std::unique_ptr<Controller> controller_;  // refers to ref_
   SimStatus status_ = SimStatus::Ok;
   std::string message_;
   double design_s_ = 0;

@@ -1,6 +1,6 @@
-// Tracking controllers that replay a plan: open_loop (feedforward only) and tvlqr (feedforward plus
-// time-varying LQR feedback from mjd_transitionFD linearisations of the MuJoCo model along the plan).
-// They run at their own rate with a zero-order hold, apart from the physics step.
+// The tracking-controller interface and its settings: a controller replays a plan at its own rate,
+// with a zero-order hold, apart from the physics step. The controllers themselves (open_loop,
+// tvlqr, ...) each live in their own file and are listed in sim/controller_registry.h.
 #pragma once
 
 #include <string>
@@ -13,11 +13,17 @@
 
 namespace tiltwing {
 
-enum class ControllerType { OpenLoop, Tvlqr };
+/// A controller kind: its name in the scenario's `controller.type` and in the registry
+/// (sim/controller_registry.h).
+struct ControllerType {
+  std::string name = "tvlqr";
+  bool operator==(const ControllerType& o) const { return name == o.name; }
+  bool operator!=(const ControllerType& o) const { return name != o.name; }
+};
 
-/// Scenario name of a controller type ("open_loop", "tvlqr").
-const char* toString(ControllerType t);
-/// Parses a controller name; false if unknown.
+/// Scenario name of a controller type.
+const char* toString(const ControllerType& t);
+/// Parses a controller name against the registry; false if no controller has it.
 bool parseControllerType(const std::string& name, ControllerType* out);
 
 /// LQR weights by Bryson's rule: each entry is the largest acceptable size of its term, so the cost
@@ -39,7 +45,7 @@ struct TrackingWeights {
 
 /// Controller settings (scenario section `controller`).
 struct ControllerSettings {
-  ControllerType type = ControllerType::Tvlqr;
+  ControllerType type;            // the registry name; tvlqr by default
   double rate_hz = 100;           // control rate; commands are held between ticks
   TrackingWeights weights;
   double fd_eps = 1e-6;           // finite-difference step of mjd_transitionFD (centred)
@@ -55,35 +61,50 @@ struct ControlCommand {
   bool thrust_saturated = false, torque_saturated = false;
 };
 
-/// The controller of one simulation. Not copyable; allocates only in design().
-class TrackingController {
+/// What a controller is made with: its settings, the plan it tracks and the aircraft's actuators.
+struct ControllerContext {
+  const ControllerSettings& settings;
+  const PlanReference& ref;   // outlives the controller
+  const AircraftIndices& ix;
+  const mjModel* model;       // the nominal model: actuator limits; not kept
+};
+
+/// The inputs a controller asks for, before saturation.
+struct ControlInputs {
+  double thrust = 0, torque = 0;  // T [N], M [N m]
+};
+
+/// The interface of a tracking controller: designed once on the plan, then asked for (T, M) at its
+/// control rate; the simulator holds each command until the next tick. Not copyable.
+class Controller {
  public:
-  TrackingController(const ControllerSettings& s, const PlanReference& ref, const AircraftIndices& ix,
-                     const mjModel* m);
-  /// Prepares the controller up to time t_end. tvlqr linearises m (with the control period as its
-  /// timestep) along the plan: the aerodynamic callback must be installed, in still air.
-  /// Returns false (with a message) if the linearisation or the Riccati recursion is not finite.
-  bool design(const mjModel* m, double t_end, std::string* message);
-  /// Command at time t for the state in d (qpos, qvel).
-  ControlCommand compute(double t, const mjData* d) const;
-  /// Gain matrix K (2 x 2nv, row-major) at tick k, for tests.
-  const double* gain(size_t k) const { return &gains_[k * kGainSize]; }
-  size_t ticks() const { return ticks_; }
+  explicit Controller(const ControllerContext& c);
+  virtual ~Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  /// Prepares the controller up to time t_end on the nominal model m (aerodynamic callback installed,
+  /// still air). Returns false, with a message, if the design fails.
+  virtual bool design(const mjModel* m, double t_end, std::string* message) = 0;
+  /// The inputs at time t for the state in d (qpos, qvel).
+  virtual ControlInputs compute(double t, const mjData* d) const = 0;
+
+  /// compute() with the plan's feedforward recorded and the actuator limits applied.
+  ControlCommand command(double t, const mjData* d) const;
   double period() const { return 1.0 / s_.rate_hz; }
   const ControllerSettings& settings() const { return s_; }
+  const PlanReference& reference() const { return ref_; }
+  const AircraftIndices& indices() const { return ix_; }
+  double thrustMin() const { return lo_[0]; }
+  double thrustMax() const { return hi_[0]; }
+  double torqueMin() const { return lo_[1]; }
+  double torqueMax() const { return hi_[1]; }
 
-  static constexpr int kNx = 8;                 // 2 nv: positions x, z, theta, i_w and their rates
-  static constexpr int kGainSize = 2 * kNx;
-
- private:
-  void referenceState(const ReferenceSample& r, double x[kNx]) const;
+ protected:
   ControllerSettings s_;
   const PlanReference& ref_;
   AircraftIndices ix_;
-  double t0_ = 0;
-  size_t ticks_ = 0;
-  std::vector<double> gains_;                   // (ticks x 2 x kNx) row-major
-  double lo_[2], hi_[2];                        // thrust and torque control ranges
+  double lo_[2], hi_[2];  // thrust and torque control ranges
 };
 
 }  // namespace tiltwing

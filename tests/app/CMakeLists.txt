@@ -10,7 +10,7 @@ target_link_libraries(app_tests PRIVATE tiltwing_app tiltwing_test_support GTest
 target_compile_definitions(app_tests PRIVATE ${TILTWING_TEST_DEFS}
   TILTWING_FAKE_OSMESA="$<TARGET_FILE:fake_osmesa_fail>")
 add_dependencies(app_tests tiltwing fake_osmesa_fail)
-gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # an OSMesa that cannot create a context, preloaded by cli_run_test.cpp to reach the GL failure path
 add_library(fake_osmesa_fail SHARED fake_osmesa_fail.cpp)

@@ -12,7 +12,7 @@ if(TILTWING_BUILD_TESTS)
   target_link_libraries(fuzz_regression_tests PRIVATE tiltwing_fuzz_inputs tiltwing_test_support GTest::gtest_main)
   target_compile_definitions(fuzz_regression_tests PRIVATE
     TILTWING_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}" TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(fuzz_regression_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 
 if(TILTWING_BUILD_FUZZ)

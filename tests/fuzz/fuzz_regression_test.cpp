@@ -46,6 +46,7 @@ TEST(FuzzRegressions, ScenarioInputsAreAcceptedOrRefusedAsBadInput) {
 
 TEST(FuzzRegressions, PlanCsvInputsAreAcceptedOrRefusedAsBadInput) {
   const auto files = filesIn(kFuzzDir + "/regressions/plan_csv");
+  ASSERT_FALSE(files.empty());
   for (const fs::path& p : files) EXPECT_EQ(replay(fuzzPlanCsv, p), "") << p;
   RecordProperty("inputs", static_cast<int>(files.size()));
 }

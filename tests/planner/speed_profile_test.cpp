@@ -1,8 +1,6 @@
 // P1-dagger (the speed profile): every backend against an analytic optimum, against each other, against
 // the numbers in docs/paper-notes.md, and the IPOPT callbacks against finite differences.
 #include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -506,51 +504,20 @@ TEST(SpeedProfile, PrecheckNamesTheBindingLimit) {
 // ---- speed ----
 
 // wall and CPU seconds of one solve (the CPU time shows the cost when the machine is shared)
-struct Timing { double wall, cpu; };
-Timing timedSolve(const AircraftParams& p, const SpeedProfileProblem& prob, const SpeedProfileSettings& s,
-                  SpeedProfileResult* r) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  *r = solveSpeedProfile(p, prob, s);
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-          static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
-}
-
-void timeBackends(int n, bool with_cuts, double limit_clp, double limit_ipopt) {
+// the backends agree at the paper's N (their timing is bench/speed_profile_bench)
+TEST(SpeedProfile, BackendsAgreeAtN1000) {
   const AircraftParams p;
-  const SpeedProfileProblem prob = levelProblem(n, 500, 0.5, 40);
-  SpeedProfileResult r;
-  const Timing t_clp = timedSolve(p, prob, settingsFor(Solver::Clp, 0, 0.5), &r);
-  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
-  const double cost_clp = r.objective;
-  const Timing t_ip0 = timedSolve(p, prob, settingsFor(Solver::Ipopt, 0, 0.5), &r);
-  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
-  EXPECT_LT(relDiff(r.objective, cost_clp), 1e-6);
-  const int it0 = r.iterations;
-  const Timing t_ip = timedSolve(p, prob, settingsFor(Solver::Ipopt, 0.05, 0.5), &r);
-  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
-  std::printf("N = %d: CLP %.3f s (cpu %.3f); IPOPT w_t = 0 %.3f s (cpu %.3f, %d it); w_t = 0.05 %.3f s (cpu %.3f, %d it)\n",
-              n, t_clp.wall, t_clp.cpu, t_ip0.wall, t_ip0.cpu, it0, t_ip.wall, t_ip.cpu, r.iterations);
-  if (with_cuts) {
-    const double cost_ip = r.objective;
-    const Timing t_cp = timedSolve(p, prob, settingsFor(Solver::CuttingPlane, 0.05, 0.5), &r);
-    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
-    std::printf("        cutting plane %.3f s (cpu %.3f, %d rounds), rel diff to IPOPT %.2e\n", t_cp.wall, t_cp.cpu,
-                r.iterations, relDiff(r.objective, cost_ip));
-    EXPECT_LT(relDiff(r.objective, cost_ip), 1e-6);
-  }
-  // generous bounds: timing on a shared machine
-  EXPECT_LT(t_clp.wall, limit_clp);
-  EXPECT_LT(t_ip.wall, limit_ipopt);
-}
-
-TEST(SpeedProfile, SolvesN1000Quickly) { timeBackends(1000, false, 0.5, 2.0); }
-
-// long: run with --gtest_also_run_disabled_tests
-TEST(SpeedProfile, DISABLED_LargeMeshes) {
-  timeBackends(1000, true, 0.5, 2.0);
-  timeBackends(8000, true, 10, 30);
-  timeBackends(10000, true, 20, 60);
+  const SpeedProfileProblem prob = levelProblem(1000, 500, 0.5, 40);
+  const SpeedProfileResult clp = solveSpeedProfile(p, prob, settingsFor(Solver::Clp, 0, 0.5));
+  ASSERT_EQ(clp.status, SolveStatus::Solved) << clp.message;
+  const SpeedProfileResult ip0 = solveSpeedProfile(p, prob, settingsFor(Solver::Ipopt, 0, 0.5));
+  ASSERT_EQ(ip0.status, SolveStatus::Solved) << ip0.message;
+  EXPECT_LT(relDiff(ip0.objective, clp.objective), 1e-6);
+  const SpeedProfileResult ip = solveSpeedProfile(p, prob, settingsFor(Solver::Ipopt, 0.05, 0.5));
+  ASSERT_EQ(ip.status, SolveStatus::Solved) << ip.message;
+  const SpeedProfileResult cp = solveSpeedProfile(p, prob, settingsFor(Solver::CuttingPlane, 0.05, 0.5));
+  ASSERT_EQ(cp.status, SolveStatus::Solved) << cp.message;
+  EXPECT_LT(relDiff(cp.objective, ip.objective), 1e-6);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ add_executable(render_tests
 )
 target_link_libraries(render_tests PRIVATE tiltwing_render tiltwing_test_support PkgConfig::LIBAV PNG::PNG GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE ${TILTWING_TEST_DEFS})
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # a developer's viewer, built on request only: render_preview OUT_DIR [camera] [plan.csv sim.csv]
 add_executable(render_preview EXCLUDE_FROM_ALL render_preview.cpp)

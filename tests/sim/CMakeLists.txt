@@ -2,6 +2,7 @@ add_executable(sim_tests
   aero_callback_test.cpp
   aerodynamics_test.cpp
   aircraft_loader_test.cpp
+  controller_registry_test.cpp
   model_perturbation_test.cpp
   mujoco_test_env.cpp
   paper_reference.cpp
@@ -13,7 +14,7 @@ add_executable(sim_tests
 )
 target_link_libraries(sim_tests PRIVATE tiltwing_sim tiltwing_test_support GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ${TILTWING_TEST_DEFS})
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # `tiltwing sim` end to end and the planner's scenarios replayed: runs the real binary
 add_executable(sim_cli_tests
@@ -26,4 +27,4 @@ target_link_libraries(sim_cli_tests PRIVATE tiltwing_sim tiltwing_test_support n
   GTest::gtest_main)
 target_compile_definitions(sim_cli_tests PRIVATE ${TILTWING_TEST_DEFS})
 add_dependencies(sim_cli_tests tiltwing)
-gtest_discover_tests(sim_cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

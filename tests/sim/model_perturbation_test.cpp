@@ -153,7 +153,7 @@ TEST_F(PerturbationTest, SimulatorFliesThePerturbedPlantWithTheNominalDesign) {
   SimSettings s;
   s.initial_tilt_rate = 0;
   ControllerSettings c;
-  c.type = ControllerType::OpenLoop;
+  c.type = ControllerType{"open_loop"};
   const TrackingDesign design(nominal_.get(), params_, plan, s, c);
   ASSERT_EQ(design.status(), SimStatus::Ok);
   Simulator sim(nominal_.get(), s);

@@ -53,7 +53,7 @@ void print(const char* name, const TrackingMetrics& m) {
 TEST_F(SimulatorTest, HoverTrimHoldsOpenLoop) {
   // the forward transition's initial condition: level trim at 0.5 m/s, constant T, M = 0
   const Plan plan = ref::trimPlan(0.5, 5, 0.1);
-  const SimResult r = run(plan, ControllerType::OpenLoop);
+  const SimResult r = run(plan, ControllerType{"open_loop"});
   ASSERT_EQ(r.status, SimStatus::Ok) << r.message;
   print("hover trim", r.metrics);
   const SimLog& l = r.log;
@@ -72,13 +72,13 @@ TEST_F(SimulatorTest, IntegratedPlanReplay) {
   // hold of the linearly interpolated thrust), and tvlqr removes even that
   const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
   ASSERT_NEAR(plan.v.back(), 30, 0.05);
-  const SimResult ol = run(plan, ControllerType::OpenLoop);
+  const SimResult ol = run(plan, ControllerType{"open_loop"});
   ASSERT_EQ(ol.status, SimStatus::Ok) << ol.message;
   print("integrated plan", ol.metrics);
   EXPECT_LT(ol.metrics.max_alt_dev_m, 0.1);
   EXPECT_LT(ol.metrics.max_speed_err_mps, 0.02);
   EXPECT_EQ(ol.metrics.saturation_fraction, 0);
-  const SimResult cl = run(plan, ControllerType::Tvlqr);
+  const SimResult cl = run(plan, ControllerType{"tvlqr"});
   ASSERT_EQ(cl.status, SimStatus::Ok) << cl.message;
   print("integrated plan", cl.metrics);
   EXPECT_LT(cl.metrics.max_alt_dev_m, 0.01);
@@ -107,8 +107,8 @@ WindSettings verticalGust() {
 
 TEST_F(SimulatorTest, TvlqrRejectsAGustBetterThanOpenLoop) {
   const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
-  const SimResult ol = run(plan, ControllerType::OpenLoop, verticalGust());
-  const SimResult cl = run(plan, ControllerType::Tvlqr, verticalGust());
+  const SimResult ol = run(plan, ControllerType{"open_loop"}, verticalGust());
+  const SimResult cl = run(plan, ControllerType{"tvlqr"}, verticalGust());
   ASSERT_EQ(ol.status, SimStatus::Ok) << ol.message;
   ASSERT_EQ(cl.status, SimStatus::Ok) << cl.message;
   print("integrated plan + gust", ol.metrics);
@@ -130,10 +130,10 @@ TEST_F(SimulatorTest, SameSeedGivesIdenticalSimCsv) {
   w.dryden.seed = 7;
   const std::string a = ::testing::TempDir() + "sim_seed_a.csv", b = ::testing::TempDir() + "sim_seed_b.csv",
                     c = ::testing::TempDir() + "sim_seed_c.csv";
-  const SimResult ra = run(plan, ControllerType::Tvlqr, w);
-  const SimResult rb = run(plan, ControllerType::Tvlqr, w);
+  const SimResult ra = run(plan, ControllerType{"tvlqr"}, w);
+  const SimResult rb = run(plan, ControllerType{"tvlqr"}, w);
   w.dryden.seed = 8;
-  const SimResult rc = run(plan, ControllerType::Tvlqr, w);
+  const SimResult rc = run(plan, ControllerType{"tvlqr"}, w);
   ASSERT_EQ(ra.status, SimStatus::Ok) << ra.message;
   writeSimCsv(ra.log, a);
   writeSimCsv(rb.log, b);
@@ -157,7 +157,7 @@ TEST_F(SimulatorTest, TrackingGroundSpeedIsTheAirVelocityPlusTheWind) {
   w.dryden.enabled = true;
   w.dryden.w20_mps = 15.4;
   w.dryden.seed = 3;
-  const SimResult r = run(plan, ControllerType::Tvlqr, w);
+  const SimResult r = run(plan, ControllerType{"tvlqr"}, w);
   ASSERT_EQ(r.status, SimStatus::Ok) << r.message;
   const SimLog& l = r.log;
   const std::vector<double> vg = groundSpeeds(l);
@@ -177,7 +177,7 @@ TEST_F(SimulatorTest, TrackingGroundSpeedIsTheAirVelocityPlusTheWind) {
 
 TEST_F(SimulatorTest, SimCsvHasTheIssueColumnsAndRoundTrips) {
   const Plan plan = ref::trimPlan(0.5, 1, 0.1);
-  const SimResult r = run(plan, ControllerType::OpenLoop);
+  const SimResult r = run(plan, ControllerType{"open_loop"});
   const std::string path = ::testing::TempDir() + "sim_cols.csv";
   writeSimCsv(r.log, path);
   const std::string text = test::slurp(path);
@@ -195,7 +195,7 @@ TEST_F(SimulatorTest, LogRateIsFixedToTheLastRow) {
   // a plan ending between log ticks: the run goes on to the next tick, holding the last reference
   Plan plan = ref::trimPlan(0.5, 1, 0.1);
   plan.t.back() = 1.013;
-  const SimResult r = run(plan, ControllerType::Tvlqr);
+  const SimResult r = run(plan, ControllerType{"tvlqr"});
   ASSERT_EQ(r.status, SimStatus::Ok) << r.message;
   ASSERT_EQ(r.log.size(), 103u);
   for (size_t i = 0; i < r.log.size(); ++i) EXPECT_NEAR(r.log.t[i], 0.01 * i, 1e-12);
@@ -205,8 +205,8 @@ TEST_F(SimulatorTest, TimestepConverged) {
   const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
   SimSettings fine;
   fine.timestep_s = 0.001;
-  const SimResult a = run(plan, ControllerType::Tvlqr, verticalGust());
-  const SimResult b = run(plan, ControllerType::Tvlqr, verticalGust(), fine);
+  const SimResult a = run(plan, ControllerType{"tvlqr"}, verticalGust());
+  const SimResult b = run(plan, ControllerType{"tvlqr"}, verticalGust(), fine);
   ASSERT_EQ(a.status, SimStatus::Ok);
   ASSERT_EQ(b.status, SimStatus::Ok);
   ASSERT_EQ(a.log.size(), b.log.size());
@@ -226,7 +226,7 @@ TEST_F(SimulatorTest, MujocoWarningIsAStatusNotACrash) {
   for (size_t k = 10; k < plan.size(); ++k) plan.thrust[k] = NAN;
   auto* prev = mju_user_warning;
   mju_user_warning = nullptr;  // this test expects MuJoCo's warning
-  const SimResult r = run(plan, ControllerType::OpenLoop);
+  const SimResult r = run(plan, ControllerType{"open_loop"});
   mju_user_warning = prev;
   EXPECT_EQ(r.status, SimStatus::MujocoWarning);
   EXPECT_NE(r.message.find("MuJoCo warning at t = 0.9"), std::string::npos) << r.message;
@@ -238,7 +238,7 @@ TEST_F(SimulatorTest, DivergenceIsAStatusNotACrash) {
   for (double& t : plan.thrust) t = 0;
   SimSettings s;
   s.max_deviation_m = 100;
-  const SimResult r = run(plan, ControllerType::OpenLoop, {}, s);
+  const SimResult r = run(plan, ControllerType{"open_loop"}, {}, s);
   EXPECT_EQ(r.status, SimStatus::Diverged);
   EXPECT_NE(r.message.find("from the reference"), std::string::npos) << r.message;
   EXPECT_LT(r.log.t.back(), 30);  // the wing's drag slows the fall, but it stops long before 60 s
