@@ -23,6 +23,3 @@ target_compile_definitions(batch_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SO
 # P1: the backends' wall time on the level forward problem for N = 1000 ... 10000
 add_executable(speed_profile_bench speed_profile_bench.cpp)
 target_link_libraries(speed_profile_bench PRIVATE tiltwing_planner)
-
-add_executable(refine_probe refine_probe.cpp)
-target_link_libraries(refine_probe PRIVATE tiltwing_planner)
