@@ -16,4 +16,7 @@ find_library(CSDP_LIBRARY sdp REQUIRED)
 target_include_directories(planner_tests PRIVATE ${CSDP_INCLUDE_DIR})
 target_link_libraries(planner_tests PRIVATE ${CSDP_LIBRARY})
 target_compile_definitions(planner_tests PRIVATE ${TILTWING_TEST_DEFS})
-gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# the long solver comparisons (hundreds of generated programs, a whole refinement) are `slow`; the rest `unit`
+set(TILTWING_PLANNER_SLOW "StructuredIpm.MatchesIpoptOnGeneratedTubePrograms:Refinement.CoarseForwardTransitionObeysTheDynamicsAndItsLimits")
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${TILTWING_PLANNER_SLOW}" PROPERTIES LABELS unit)
+gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${TILTWING_PLANNER_SLOW}" PROPERTIES LABELS slow)
