@@ -10,6 +10,7 @@ set(TILTWING_TEST_DEFS
 add_library(tiltwing_test_support INTERFACE)
 target_include_directories(tiltwing_test_support INTERFACE ${PROJECT_SOURCE_DIR})
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(eval)
