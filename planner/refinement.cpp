@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -49,11 +48,6 @@ StageOutcome solveStage(CollocationNlp* nlp, const RefineSettings& s) {
   o.SetNumericValue("max_cpu_time", s.max_cpu_s);
   // the collocation rows are exact to the last digit at the solution; keep the bounds exact too
   o.SetNumericValue("bound_relax_factor", 0.0);
-  if (const char* e = std::getenv("TW_PIVORD")) o.SetIntegerValue("mumps_pivot_order", std::atoi(e));
-  if (const char* e = std::getenv("TW_MUMPSSCALE")) o.SetIntegerValue("mumps_scaling", std::atoi(e));
-  if (const char* e = std::getenv("TW_MUINIT")) o.SetNumericValue("mu_init", std::atof(e));
-  if (const char* e = std::getenv("TW_MUSTRAT")) o.SetStringValue("mu_strategy", e);
-  if (std::getenv("TW_TIMING")) o.SetStringValue("print_timing_statistics", "yes");
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.message = "IPOPT: initialisation failed (options)";
     return out;

@@ -52,7 +52,11 @@ TEST_F(CliPlan, WritesPlanAndSummaryOnSuccess) {
   std::ifstream js(dir_ + "/out/summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
   const auto& p = j.at("planner");
-  EXPECT_EQ(p.at("status"), "solved");
+  // Algorithm 1 alone: one outer iteration leaves gamma more than epsilon from gamma*, usable but not solved
+  EXPECT_EQ(p.at("status"), "inaccurate");
+  EXPECT_NE(p.at("diagnosis").get<std::string>().find("outer loop"), std::string::npos);
+  EXPECT_EQ(p.at("stages").at("algorithm1").at("status"), "inaccurate");
+  EXPECT_FALSE(p.at("stages").contains("refinement"));
   for (const char* key : {"p1_objective", "alt_drop_m", "alt_gain_m", "max_alpha_e_deg", "duration_s"}) {
     EXPECT_TRUE(p.at(key).is_number()) << key;
   }
@@ -62,6 +66,37 @@ TEST_F(CliPlan, WritesPlanAndSummaryOnSuccess) {
     EXPECT_TRUE(p.at("iterations")[0].contains(key)) << key;
   }
   EXPECT_FALSE(fileExists(dir_ + "/out/plan.csv.tmp." + std::to_string(0)));
+}
+
+TEST_F(CliPlan, RefinedPlanIsSolvedAndReportsBothStages) {
+  // 120 m to 20 m/s is short for the default margins (the refinement reports that infeasible): none here
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n", "refine:\n  enabled: true\n  input_margin: 0\n  alpha_e_margin_deg: 0\n  gamma_max_deg: 30\n"
+                                                                                   "  path_band_m: 20\n") +
+                          " --out " + dir_ + "/out");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("refinement (full dynamics"), std::string::npos) << r.err;
+  // Algorithm 1's outer-loop warning would not apply to the plan written
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  std::ifstream js(dir_ + "/out/summary.json");
+  const nlohmann::json p = nlohmann::json::parse(js).at("planner");
+  EXPECT_EQ(p.at("status"), "solved");
+  EXPECT_EQ(p.at("stages").at("algorithm1").at("status"), "inaccurate");
+  EXPECT_EQ(p.at("stages").at("refinement").at("status"), "solved");
+  EXPECT_LT(p.at("residuals").at("accel_rms_g").get<double>(), 1e-6);
+  EXPECT_LT(p.at("residuals").at("normal_rms_g").get<double>(), 1e-6);
+  EXPECT_LT(p.at("residuals").at("torque_rms").get<double>(), 1e-6);
+  EXPECT_GT(p.at("stages").at("algorithm1").at("residuals").at("accel_rms_g").get<double>(), 1e-3);
+  const Plan pl = readPlanCsv(dir_ + "/out/plan.csv");
+  EXPECT_NEAR(pl.v.back(), 20, 1e-6);
+  for (size_t k = 0; k < pl.size(); ++k) EXPECT_EQ(pl.gamma_lo[k], pl.gamma_hi[k]) << "zero-width tube columns";
+}
+
+TEST_F(CliPlan, UnknownRefineKeyIsBadInput) {
+  const CliResult r = run("plan " + scenario("  V0_mps: 0.5\n  Vf_mps: 20\n  iw0_deg: 75\n",
+                                             "refine:\n  enabled: true\n  band_m: 3\n") + " --out " + dir_ + "/out");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("band_m"), std::string::npos) << r.err;
+  expectNoOutput();
 }
 
 TEST_F(CliPlan, UnknownKeyIsBadInput) {

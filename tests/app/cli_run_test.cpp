@@ -132,8 +132,8 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   const CliResult r = run("run " + kSource + "/scenarios/forward_ci.yaml --out " + out_ + " --junit " + out_ + "/junit.xml");
   ASSERT_EQ(r.code, 0) << r.err;
   // one line per stage with its time, and the render's progress bar
-  for (const char* s : {"[run] plan ", "[run] sim ", "[run] video ", "[run] figures ", "render ", "% 80/80",
-                        "verdict: PASS (all 8 checks passed)", "[run] done in "}) {
+  for (const char* s : {"[run] plan ", "[run] sim ", "[run] video ", "[run] figures ", "render ", "100% 82/82",
+                        "verdict: PASS (all 10 checks passed)", "[run] done in "}) {
     EXPECT_NE(r.err.find(s), std::string::npos) << s << "\n" << r.err;
   }
   const std::set<std::string> expected = {"plan.csv",
@@ -169,7 +169,7 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   }
   EXPECT_EQ(stages, (std::vector<std::string>{"plan", "sim", "video", "figures", "summary"}));
   EXPECT_EQ(j.at("checks").at("verdict"), "pass");
-  EXPECT_EQ(j.at("checks").at("total"), 8);
+  EXPECT_EQ(j.at("checks").at("total"), 10);
 
   // the artifacts object lists exactly the files in the folder, with paths that exist
   std::set<std::string> listed;
@@ -210,9 +210,9 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
 
   const Junit ju = readJunit(out_ + "/junit.xml");
   ASSERT_TRUE(ju.parsed);
-  EXPECT_EQ(ju.tests, "8");
+  EXPECT_EQ(ju.tests, "10");
   EXPECT_EQ(ju.failures, "0");
-  EXPECT_EQ(ju.names.size(), 8u);
+  EXPECT_EQ(ju.names.size(), 10u);
 }
 
 TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
@@ -244,7 +244,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   ASSERT_EQ(ju.names.size(), 5u);
   EXPECT_EQ(ju.names[0], "max_alt_dev_m <= 0.5 [tracking.max_alt_dev_m]");
   char measured[64];
-  std::snprintf(measured, sizeof(measured), "tracking.max_alt_dev_m: %.6g > 5", alt_dev);
+  std::snprintf(measured, sizeof(measured), "tracking.max_alt_dev_m: %.6g > 0.5", alt_dev);
   EXPECT_EQ(ju.failure_messages[0], measured);
   EXPECT_EQ(ju.failure_messages[3], "");  // abs(final_speed_err_mps) <= 1 passes
   EXPECT_EQ(ju.failure_messages[4], "");

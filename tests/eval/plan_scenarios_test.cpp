@@ -78,7 +78,8 @@ EomResidual eomResidual(const Plan& pl, bool p1_model = false) {
   return r;
 }
 
-void expectWithinTableOne(const Plan& pl, double alpha_e_max) {
+// `path_accel`: Algorithm 1's plans keep (19) in the path coordinate; refined plans keep dV/dt at their nodes
+void expectWithinTableOne(const Plan& pl, double alpha_e_max, bool path_accel = true) {
   for (size_t k = 0; k < pl.size(); ++k) {
     EXPECT_GE(pl.thrust[k], 0);
     EXPECT_LE(pl.thrust[k], 8855 * (1 + 1e-6)) << "k = " << k;
@@ -90,7 +91,10 @@ void expectWithinTableOne(const Plan& pl, double alpha_e_max) {
     EXPECT_LE(std::fabs(pl.gamma[k]), 90 * kDeg);
     // the exact-f trajectory may leave the tube by a few hundredths of a degree
     EXPECT_LE(std::fabs(pl.alpha_e[k]), alpha_e_max + 0.05 * kDeg) << "k = " << k;
-    if (k + 1 < pl.size()) {
+    if (!path_accel) {
+      const double a = ref::eom(pl.v[k], pl.gamma[k], pl.alpha[k], pl.thrust[k], pl.torque[k]).vdot;
+      EXPECT_LE(std::fabs(a), 0.3 * 9.81 * (1 + 1e-6)) << "k = " << k;
+    } else if (k + 1 < pl.size()) {
       // (19): a_lo <= E'/2 <= a_hi, the paper's form in the path coordinate
       const double a = (pl.v[k + 1] * pl.v[k + 1] - pl.v[k] * pl.v[k]) / (2 * (pl.s[k + 1] - pl.s[k]));
       EXPECT_LE(a, 0.3 * 9.81 * (1 + 1e-6)) << "k = " << k;
@@ -236,7 +240,7 @@ TEST(PlanScenarios, ForwardIsRefinedIntoAFlyableNearLevelPlan) {
   EXPECT_LE(f.res.residuals.torque_rms, 0.01);
   EXPECT_LE(f.res.refinement.objective, 1.06 * f.res.p1_objective);
   EXPECT_LE(f.res.refinement.max_path_dev, 5);
-  expectWithinTableOne(f.res.plan, 15 * kDeg);
+  expectWithinTableOne(f.res.plan, 15 * kDeg, false);
   expectWithinRefineLimits(f);
   EXPECT_NEAR(f.res.plan.v.back(), 40, 1e-6);
   EXPECT_NEAR(f.res.plan.alt.back(), 0, 1e-6);  // the final altitude is on the path
@@ -277,7 +281,7 @@ TEST(PlanScenarios, BackwardIsRefinedIntoAFlyablePlanWithThePapersClimb) {
               "(1) %.2g (2) %.2g g, (3) %.2g M_bar\n",
               pl.alt[n] - pl.alt[0], r.res.refinement.max_path_dev, r.res.refinement.objective / r.res.p1_objective,
               r.res.max_alpha_e / kDeg, e.f1, e.f2, r.res.residuals.torque_rms);
-  expectWithinTableOne(pl, 15 * kDeg);
+  expectWithinTableOne(pl, 15 * kDeg, false);
   expectWithinRefineLimits(r);
   EXPECT_NEAR(pl.v[n], 0.1, 1e-6);
   EXPECT_LE(e.f1, 0.005);
