@@ -27,6 +27,9 @@ struct Row {
   std::vector<double> p2;  // per P2 iteration [s]
   std::vector<int> ipopt;  // IPOPT iterations per P2 iteration
   std::string status;
+  double refine = 0;       // the refinement stage after Algorithm 1 (IPOPT runs only) [s]
+  int refine_its = 0;
+  std::string refine_status;
 };
 
 // one KKT factorisation and solve of the structured solver's shape (8 x 8 blocks: 6 variables and 2
@@ -125,13 +128,19 @@ int main(int argc, char** argv) {
       s.mesh.steps = n;
       s.mesh.step_m = 0;
       s.tube.solver = solver == 0 ? TubeSolver::Ipopt : TubeSolver::Structured;
+      // the IPOPT runs go on into the refinement with forward.yaml's settings (the defaults), timed apart
+      s.refine = RefineSettings();
+      s.refine.enabled = solver == 0;
       const PlanResult res = planTransition(params, path, sc.boundary, s);
       Row row;
       row.n = n;
       row.points = res.mesh_points;
       row.p1 = res.time_p1;
       row.dc = res.time_dc;
-      row.total = res.time_total;
+      row.refine = res.refinement.time_s;
+      row.refine_its = res.refinement.iterations;
+      row.refine_status = s.refine.enabled ? toString(res.refinement.status) : "-";
+      row.total = res.time_total - row.refine;  // Algorithm 1 alone
       for (const auto& it : res.iterations) {
         row.p2.push_back(it.time_s);
         row.ipopt.push_back(it.solver_iterations);
@@ -162,6 +171,13 @@ int main(int argc, char** argv) {
     std::printf("%6ld %10.4f %6s %10.4f %6s %8.1f %10.3f %10.3f\n", rows[i].n, a, its(rows_ipopt[i].ipopt).c_str(), b,
                 its(rows[i].ipopt).c_str(), b > 0 ? a / b : 0.0, rows_ipopt[i].total, rows[i].total);
   }
+  std::printf("\nthe refinement stage after Algorithm 1 (IPOPT runs above, forward.yaml's refine settings):\n");
+  std::printf("%6s %12s %12s %6s %12s %s\n", "N", "Alg. 1 [s]", "refine [s]", "its", "plan [s]", "status");
+  for (const auto& r : rows_ipopt) {
+    std::printf("%6ld %12.3f %12.3f %6d %12.3f %s\n", r.n, r.total, r.refine, r.refine_its, r.total + r.refine,
+                r.refine_status.c_str());
+  }
+  std::printf("targets at N = 1000: refinement <= 1 s, whole plan <= 3 s\n");
   std::printf("(the tables below are the structured runs)\n");
   const Row* ref = nullptr;
   for (const auto& r : rows) {

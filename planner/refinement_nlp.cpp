@@ -20,6 +20,23 @@ constexpr CollocationNlp::Var kAd[4] = {CollocationNlp::V, CollocationNlp::Gamma
                                         CollocationNlp::T};
 constexpr int kHessPerNode = 10 + 3 + 8;  // jet block, (x, alt) block, the t_f row
 
+// IPOPT's sparse triplets, written in one fixed order: the structure when values is null, else the values
+struct Triplets {
+  Index* rows;
+  Index* cols;
+  Number* values;
+  int count = 0;
+  void operator()(int row, int col, double v) {
+    if (values == nullptr) {
+      rows[count] = row;
+      cols[count] = col;
+    } else {
+      values[count] = v;
+    }
+    ++count;
+  }
+};
+
 }  // namespace
 
 CollocationNlp::CollocationNlp(const AircraftParams& p, const CollocationProblem& prob, std::vector<double> start)
@@ -245,16 +262,7 @@ bool CollocationNlp::eval_jac_g(Index n, const Number* x, bool, Index m, Index n
   const bool structure = values == nullptr;
   if (!structure) evalNodes(x);
   const double tf = structure ? 0 : x[tfIndex()];
-  int q = 0;
-  auto put = [&](int row, int col, double v) {
-    if (structure) {
-      iRow[q] = row;
-      jCol[q] = col;
-    } else {
-      values[q] = v;
-    }
-    ++q;
-  };
+  Triplets put{iRow, jCol, values};
   const int tfi = tfIndex();
   for (int k = 0; k < n_; ++k) {
     const double h2 = 0.5 * tf * dsig_[k];
@@ -309,7 +317,7 @@ bool CollocationNlp::eval_jac_g(Index n, const Number* x, bool, Index m, Index n
     if (!structure) pathAlt(x[var(k, X)], &d1, nullptr);
     put(r + 3, var(k, X), -d1);
   }
-  return q == nnz_j_;
+  return put.count == nnz_j_;
 }
 
 bool CollocationNlp::eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool,
@@ -321,16 +329,7 @@ bool CollocationNlp::eval_h(Index n, const Number* x, bool, Number obj_factor, I
   const double sf = obj_factor;
   const double mbar = p_.torque_max, tbar = p_.thrust_max;
   const int tfi = tfIndex();
-  int q = 0;
-  auto put = [&](int row, int col, double v) {
-    if (structure) {
-      iRow[q] = row;
-      jCol[q] = col;
-    } else {
-      values[q] = v;
-    }
-    ++q;
-  };
+  Triplets put{iRow, jCol, values};
   for (int k = 0; k <= n_; ++k) {
     // multiplier weights of the node functions, without the factor t_f of the step lengths
     double u[4] = {0, 0, 0, 0};  // x_rate, alt_rate, accel, gamma_rate
@@ -377,7 +376,7 @@ bool CollocationNlp::eval_h(Index n, const Number* x, bool, Number obj_factor, I
     if (k >= 1) put(var(k, T), var(k - 1, T), -sf * 2 * prob_.thrust_rate_weight / (tbar * tbar));
   }
   put(tfi, tfi, 0);
-  return q == nnz_h_;
+  return put.count == nnz_h_;
 }
 
 void CollocationNlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
