@@ -1,7 +1,7 @@
 # A CI-style scenario whose checks are violated, on purpose: forward.yaml's plan flown open loop
 # (planned T and M only, no feedback). The refined plan obeys the equations of motion, so the open-loop
-# replay stays near it, but not within a tracking controller's bounds (measured: max alt dev 1.31 m,
-# max speed error 0.39 m/s, tube exit fraction ~1), so three of the five checks fail and
+# replay stays near it, but not within a tracking controller's bounds (measured: max alt dev 1.20 m,
+# max speed error 0.36 m/s, tube exit fraction ~1), so three of the five checks fail and
 # `tiltwing run` exits 1 with a FAIL table and, with --junit, a JUnit report that lists them
 # (tests/app/cli_run_test.cpp). The planning sections are forward.yaml's, copied.
 name: ci_failing
@@ -59,8 +59,9 @@ refine:                    # the full-dynamics refinement of Algorithm 1's plan 
   enabled: true
   path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
   path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
-  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
-  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  input_margin: 0.1        # T <= 0.9 T_bar and |M| <= 0.9 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 4    # |alpha_e| <= 15 - 4 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch;
+                           # this margin decides how often gusts stall the wing (docs/evaluation.md)
   gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
   torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
   thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
@@ -78,8 +79,8 @@ render:
   figures: false
 
 checks:
-  - max_alt_dev_m <= 0.5              # fails: open loop drifts 1.3 m from the planned altitude (tvlqr: 0.01 m)
-  - max_speed_err_mps <= 0.3          # fails: 0.39 m/s
+  - max_alt_dev_m <= 0.5              # fails: open loop drifts 1.2 m from the planned altitude (tvlqr: 0.01 m)
+  - max_speed_err_mps <= 0.3          # fails: 0.36 m/s
   - tube_exit_fraction <= 0.01        # fails: a refined plan's tube has zero width
-  - abs(final_speed_err_mps) <= 1     # passes: 0.39 m/s
+  - abs(final_speed_err_mps) <= 1     # passes: 0.36 m/s
   - planner.duration_s <= 30          # passes: t_f 21.7 s

@@ -61,8 +61,9 @@ refine:                    # the full-dynamics refinement of Algorithm 1's plan 
   enabled: true
   path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
   path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
-  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
-  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  input_margin: 0.1        # T <= 0.9 T_bar and |M| <= 0.9 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 4    # |alpha_e| <= 15 - 4 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch;
+                           # this margin decides how often gusts stall the wing (docs/evaluation.md)
   gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
   torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
   thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
@@ -88,9 +89,9 @@ checks:
   - rms_path_dev_m <= 0.5             # RMS distance to the planned trajectory
   - max_speed_err_mps <= 0.3
   - abs(final_speed_err_mps) <= 0.25  # arrives at 40 m/s
-  - torque_saturation_fraction <= 0.05  # the feedback keeps authority: the plan holds |M| <= 0.85 M_bar
+  - torque_saturation_fraction <= 0.05  # the feedback keeps authority: the plan holds |M| <= 0.9 M_bar
   - max_alpha_e_deg <= 15             # tracking's: the flown effective angle of attack
-  - planner.max_alpha_e_deg <= 13.01  # the plan keeps its own bound (15 deg less refine.alpha_e_margin_deg)
-  - planner.max_thrust_N <= 7527      # 0.85 T_bar of models/vahana.xml (refine.input_margin)
+  - planner.max_alpha_e_deg <= 11.01  # the plan keeps its own bound (15 deg less refine.alpha_e_margin_deg)
+  - planner.max_thrust_N <= 7970      # 0.9 T_bar of models/vahana.xml (refine.input_margin)
   - planner.residuals.accel_rms_g <= 0.005   # the plan obeys (1): a controller can fly it
   - planner.residuals.normal_rms_g <= 0.005  # and (2)

@@ -63,8 +63,9 @@ refine:                    # the full-dynamics refinement of Algorithm 1's plan 
   enabled: true
   path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
   path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
-  input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
-  alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch
+  input_margin: 0.1        # T <= 0.9 T_bar and |M| <= 0.9 M_bar: authority left for the feedback
+  alpha_e_margin_deg: 4    # |alpha_e| <= 15 - 4 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch;
+                           # this margin decides how often gusts stall the wing (docs/evaluation.md)
   gamma_max_deg: 10        # |gamma| <= 10 deg: no steep climb to hold hover speed while the wing rotates
   torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
   thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2

@@ -208,7 +208,7 @@ TEST(ScenarioReplay, ForwardGustTvlqrBeatsOpenLoop) {
   if (cl.dir.empty() || ol.dir.empty()) return;
   std::printf("forward_gust: tvlqr max alt dev %.3f m (5.85 m on the plan before refinement), open loop %.3f m\n",
               cl.get("max_alt_dev_m"), ol.get("max_alt_dev_m"));
-  // the refined plan is flyable, so open loop now meets the gust at 9.3 m where it met it at 17.2 m: the
+  // the refined plan is flyable, so open loop now meets the gust at 8.2 m where it met it at 17.2 m: the
   // claim is tvlqr no worse than on the plan before refinement, and better than open loop
   EXPECT_LE(cl.get("max_alt_dev_m"), 5.85);
   EXPECT_LT(cl.get("max_alt_dev_m"), ol.get("max_alt_dev_m"));
