@@ -16,7 +16,7 @@ namespace tiltwing {
 /// and b_k = i_w,k - gamma_lo,k (highest). The alpha bounds from alpha_e,max and the thrust limit
 /// T(tau_k, alpha) <= T_bar (an interval of alpha, as cos a + lambda sin a - kappa is concave) then
 /// become simple bounds on a_k and b_k instead of 4N rows. Without feedback gains the i_w tube has
-/// zero width (NOTES.md), so i_w needs one variable per step.
+/// zero width (the i_w dynamics are linear and exact), so i_w needs one variable per step.
 ///
 /// Variables, interleaved per step k (kVarsPerStep, the last step has only the first four):
 /// i_w, a, b, zeta, u = M / M_scale, theta. Rows per step k (kRowsPerStep): the tilt dynamics (30),

@@ -19,7 +19,7 @@ enum class TubeSolver { Ipopt, Structured };
 struct TubeSettings {
   TubeSolver solver = TubeSolver::Ipopt;  // `tube.solver: ipopt | structured`
   double alpha_e_max = 15 * M_PI / 180;  // |alpha_e| <= alpha_e,max, imposed as per-step alpha bounds [rad]
-  bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (NOTES.md)
+  bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md, 'Thrust limit in P2')
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // solver iterations per solve
   double structured_tol = 1e-9;          // the structured solver's dual and complementarity tolerance (same
@@ -71,7 +71,7 @@ struct TubeSolution {
 TubeSolution solveTubeProgram(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s,
                               TubeWarmStart* warm = nullptr);
 
-/// Tight tube for given inputs: (36)-(37) propagated with equality from gamma_0 (NOTES.md, reporting).
+/// Tight tube for given inputs: (36)-(37) propagated with equality from gamma_0 (docs/paper-notes.md, 'Tube reporting').
 void tightTube(const AircraftParams& p, const TubeProblem& prob, const std::vector<double>& iw,
                std::vector<double>* gamma_lo, std::vector<double>* gamma_hi);
 
