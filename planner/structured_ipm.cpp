@@ -274,20 +274,17 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     }
     pinf = dinf = cinf = 0;
     double comp_sum = 0, dual_sum = 0;
+    // one bound's complementarity s z and its multiplier z, into the sums and the worst product
+    const auto complementarity = [&](double slack, double mult) {
+      const double c = slack * mult;
+      comp_sum += c;
+      cinf = std::max(cinf, c);
+      dual_sum += mult;
+    };
     for (int i = 0; i < n; ++i) {
       dinf = std::max(dinf, std::fabs(w.rx[i]));
-      if (w.has_xl[i]) {
-        const double c = w.sxl[i] * w.zl[i];
-        comp_sum += c;
-        cinf = std::max(cinf, c);
-        dual_sum += w.zl[i];
-      }
-      if (w.has_xu[i]) {
-        const double c = w.sxu[i] * w.zu[i];
-        comp_sum += c;
-        cinf = std::max(cinf, c);
-        dual_sum += w.zu[i];
-      }
+      if (w.has_xl[i]) complementarity(w.sxl[i], w.zl[i]);
+      if (w.has_xu[i]) complementarity(w.sxu[i], w.zu[i]);
     }
     for (int r = 0; r < m; ++r) {
       if (w.eq[r]) {
@@ -299,18 +296,8 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         // against the slack kept apart from its bound (a slack below the bound's ulp would vanish in s - g_l)
         w.rp[r] = w.has_gl[r] ? (w.g[r] - w.gl[r]) - w.ssl[r] : w.has_gu[r] ? (w.g[r] - w.gu[r]) + w.ssu[r] : 0;
         dinf = std::max(dinf, std::fabs(w.rs[r]));
-        if (w.has_gl[r]) {
-          const double c = w.ssl[r] * w.vl[r];
-          comp_sum += c;
-          cinf = std::max(cinf, c);
-          dual_sum += w.vl[r];
-        }
-        if (w.has_gu[r]) {
-          const double c = w.ssu[r] * w.vu[r];
-          comp_sum += c;
-          cinf = std::max(cinf, c);
-          dual_sum += w.vu[r];
-        }
+        if (w.has_gl[r]) complementarity(w.ssl[r], w.vl[r]);
+        if (w.has_gu[r]) complementarity(w.ssu[r], w.vu[r]);
       }
       pinf = std::max(pinf, std::fabs(w.rp[r]));
     }
