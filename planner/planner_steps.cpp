@@ -527,13 +527,21 @@ void reconstructPlan(const PlannerContext& c, const PathSamples& ps, const std::
   double excursion = 0;
   for (size_t k = 0; k <= n; ++k) {
     excursion = std::max({excursion, pl.gamma[k] - pl.gamma_hi[k], pl.gamma_lo[k] - pl.gamma[k]});
+  }
+  res->tube_excursion = excursion;
+  planExtremes(res);
+}
+
+void planExtremes(PlanResult* res) {
+  const Plan& pl = res->plan;
+  res->alt_gain = res->alt_drop = res->max_alpha_e = res->max_thrust = 0;
+  for (size_t k = 0; k < pl.size(); ++k) {
     res->alt_drop = std::max(res->alt_drop, pl.alt[0] - pl.alt[k]);
     res->alt_gain = std::max(res->alt_gain, pl.alt[k] - pl.alt[0]);
     res->max_alpha_e = std::max(res->max_alpha_e, std::fabs(pl.alpha_e[k]));
     res->max_thrust = std::max(res->max_thrust, pl.thrust[k]);
   }
-  res->tube_excursion = excursion;
-  res->duration = pl.t[n];
+  res->duration = pl.size() > 0 ? pl.t.back() : 0;
 }
 
 void finalStatus(const PlannerContext& c, PlanResult* res) {

@@ -133,4 +133,7 @@ void reconstructPlan(const PlannerContext& c, const PathSamples& ps, const std::
 /// The plan's status from the iterations and the final tube width.
 void finalStatus(const PlannerContext& c, PlanResult* res);
 
+/// The plan's extremes in res: altitude drop and gain from the start, max |alpha_e|, max T, and t_f.
+void planExtremes(PlanResult* res);
+
 }  // namespace tiltwing

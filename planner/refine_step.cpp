@@ -6,6 +6,7 @@
 
 #include "common/format.h"
 #include "planner/planner.h"
+#include "planner/planner_steps.h"
 
 namespace tiltwing {
 
@@ -55,16 +56,8 @@ void refineStep(const AircraftParams& p, const Path& path, const BoundaryConditi
   res->plan = std::move(r.plan);
   r.plan = Plan();
   res->refinement = std::move(r);
-  const Plan& pl = res->plan;
   res->residuals = res->refinement.residuals;
-  res->alt_gain = res->alt_drop = res->max_alpha_e = res->max_thrust = 0;
-  for (size_t k = 0; k < pl.size(); ++k) {
-    res->alt_drop = std::max(res->alt_drop, pl.alt[0] - pl.alt[k]);
-    res->alt_gain = std::max(res->alt_gain, pl.alt[k] - pl.alt[0]);
-    res->max_alpha_e = std::max(res->max_alpha_e, std::fabs(pl.alpha_e[k]));
-    res->max_thrust = std::max(res->max_thrust, pl.thrust[k]);
-  }
-  res->duration = pl.t.back();
+  planExtremes(res);
   if (log) {
     log(strprintf("refined plan: t_f %.2f s, altitude %+.2f / -%.2f m, max alpha_e %.2f deg, max T %.0f N, max |M| %.1f N m "
              "(%.0f%% of the time at its bound), residuals (1) %.2g g, (2) %.2g g, (3) %.2g M_bar RMS",
