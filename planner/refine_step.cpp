@@ -26,17 +26,11 @@ void refineStep(const AircraftParams& p, const Path& path, const BoundaryConditi
   res->residuals = res->algorithm1_residuals;
   if (!s.refine.enabled || !usable(res->status)) return;
 
-  RefineBoundary rb;
-  rb.v0 = bc.v0;
-  rb.vf = bc.vf;
-  rb.iw0 = bc.iw0;
-  rb.omega0 = bc.omega0;
-  rb.gamma0 = bc.gamma0;
   RefineLimits lim;
   lim.alpha_e_max = s.tube.alpha_e_max;
   lim.v_min = s.p1.v_min;
   lim.time_weight = s.p1.time_weight;
-  RefineResult r = refineTrajectory(p, path, rb, lim, s.refine, res->plan);
+  RefineResult r = refineTrajectory(p, path, bc, lim, s.refine, res->plan);
   res->time_total += r.time_s;
   if (log) {
     log(strprintf("refinement (full dynamics, %zu nodes): %s in %d IPOPT iterations, objective %.6f (energy %.6f + "

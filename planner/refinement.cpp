@@ -125,7 +125,7 @@ DynamicsResiduals dynamicsResiduals(const AircraftParams& p, const Plan& plan) {
   return r;
 }
 
-RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const RefineBoundary& bc,
+RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const BoundaryConditions& bc,
                               const RefineLimits& lim, const RefineSettings& s, const Plan& guess) {
   const auto t_start = Clock::now();
   RefineResult res;

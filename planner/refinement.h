@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/aircraft_params.h"
+#include "planner/boundary_conditions.h"
 #include "planner/path.h"
 #include "planner/plan.h"
 #include "planner/solve_status.h"
@@ -37,14 +38,6 @@ struct RefineLimits {
   double alpha_e_max = 15 * M_PI / 180;  // |alpha_e| bound before the margin [rad]
   double v_min = 0.5;                    // V >= v_min [m/s]
   double time_weight = 0.05;             // w_t of P1's cost [1/s]
-};
-
-/// Boundary conditions of the refined trajectory.
-struct RefineBoundary {
-  double v0 = 0.5, vf = 40;              // [m/s]
-  double iw0 = 75 * M_PI / 180;          // [rad]
-  double omega0 = 0;                     // tilt rate at the start [rad/s]
-  double gamma0 = 0;                     // [rad]
 };
 
 /// Residuals of the equations of motion over a plan's steps (time-weighted RMS and maximum).
@@ -77,7 +70,7 @@ struct RefineResult {
 
 /// Refines `guess` (Algorithm 1's plan on its mesh) into a plan that obeys (1)-(4). The nodes keep the
 /// guess's distribution in normalised time; the final time is free. Never throws for solver outcomes.
-RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const RefineBoundary& bc,
+RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const BoundaryConditions& bc,
                               const RefineLimits& lim, const RefineSettings& s, const Plan& guess);
 
 /// Residuals of (1)-(3) of any plan, in its own discretisation: the trapezoidal rule for (1)-(2) with

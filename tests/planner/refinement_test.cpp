@@ -225,9 +225,7 @@ TEST(Refinement, CoarseForwardTransitionObeysTheDynamicsAndItsLimits) {
   lim.alpha_e_max = s.tube.alpha_e_max;
   lim.v_min = s.p1.v_min;
   lim.time_weight = s.p1.time_weight;
-  RefineBoundary rb;
-  rb.v0 = bc.v0, rb.vf = bc.vf, rb.iw0 = bc.iw0, rb.omega0 = bc.omega0, rb.gamma0 = bc.gamma0;
-  const RefineResult r = refineTrajectory(p, path, rb, lim, rs, a1.plan);
+  const RefineResult r = refineTrajectory(p, path, bc, lim, rs, a1.plan);
   ASSERT_EQ(r.status, SolveStatus::Solved) << r.diagnosis;
   EXPECT_LT(r.residuals.accel_rms_g, 1e-6);
   EXPECT_LT(r.residuals.normal_rms_g, 1e-6);
@@ -264,7 +262,7 @@ TEST(Refinement, AnImpossibleMarginIsReportedNotThrown) {
   guess.x = {0, 1, 2};
   RefineSettings rs;
   rs.alpha_e_margin = 20 * kDeg;  // more than the whole bound
-  const RefineResult r = refineTrajectory(p, path, RefineBoundary{}, RefineLimits{}, rs, guess);
+  const RefineResult r = refineTrajectory(p, path, BoundaryConditions{}, RefineLimits{}, rs, guess);
   EXPECT_EQ(r.status, SolveStatus::Infeasible);
   EXPECT_NE(r.diagnosis.find("alpha_e_margin"), std::string::npos);
 }
