@@ -16,7 +16,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 PathSpec readPath(YamlMap m) {
   PathSpec p;
-  const std::string type = m.requireString("type", {"level", "segments", "polyline", "cosine_climb"});
+  const std::string type = m.requireString("type", {"level", "segments", "polyline", "cosine_climb", "eased_climb"});
   if (type == "level") {
     p.type = PathSpec::Type::Level;
     p.length_m = m.requireNumber("length_m", 1e-3, 1e6);
@@ -46,7 +46,7 @@ PathSpec readPath(YamlMap m) {
     if (p.way_x[0] != 0) m.fail("waypoints", "the first waypoint must have x = 0");
     p.smooth = m.boolean("smooth", false);
   } else {
-    p.type = PathSpec::Type::CosineClimb;
+    p.type = type == "eased_climb" ? PathSpec::Type::EasedClimb : PathSpec::Type::CosineClimb;
     p.climb_height_m = m.requireNumber("height_m", -1e5, 1e5);
     p.climb_length_m = m.requireNumber("length_m", 1e-3, 1e6);
   }

@@ -92,6 +92,13 @@ Path::Path(const PathSpec& spec) : spec_(spec) {
       }
       x_end = spec.climb_length_m;
       break;
+    case PathSpec::Type::EasedClimb:
+      if (!(spec.climb_length_m > 0)) throw PathError("path: climb_length_m must be positive");
+      if (std::fabs(std::atan(2 * spec.climb_height_m / spec.climb_length_m)) > kMaxSlopeDeg * kDegToRad) {
+        throw PathError("path: the eased climb is too steep (its final slope is 2 height_m / length_m)");
+      }
+      x_end = spec.climb_length_m;
+      break;
   }
   if (!(x_end > 0) || !std::isfinite(x_end)) throw PathError("path: its horizontal length must be positive and finite");
   if (x_end > kMaxExtentM) {
@@ -150,6 +157,10 @@ double Path::evalAlt(double x) const {
       const double xc = std::clamp(x, 0.0, spec_.climb_length_m);
       return spec_.climb_height_m * (1 - std::cos(M_PI * xc / (2 * spec_.climb_length_m)));
     }
+    case PathSpec::Type::EasedClimb: {
+      const double u = std::clamp(x, 0.0, spec_.climb_length_m) / spec_.climb_length_m;
+      return spec_.climb_height_m * (u - std::sin(M_PI * u) / M_PI);
+    }
   }
   return 0;
 }
@@ -162,6 +173,10 @@ double Path::evalSlope(double x) const {
       const double xc = std::clamp(x, 0.0, spec_.climb_length_m);
       const double k = M_PI / (2 * spec_.climb_length_m);
       return spec_.climb_height_m * k * std::sin(k * xc);
+    }
+    case PathSpec::Type::EasedClimb: {
+      const double u = std::clamp(x, 0.0, spec_.climb_length_m) / spec_.climb_length_m;
+      return spec_.climb_height_m / spec_.climb_length_m * (1 - std::cos(M_PI * u));
     }
     case PathSpec::Type::Segments: {
       double x0 = 0;

@@ -16,7 +16,7 @@ class PathError : public std::invalid_argument {
 
 /// How the path is given in the scenario.
 struct PathSpec {
-  enum class Type { Level, Segments, Polyline, CosineClimb };
+  enum class Type { Level, Segments, Polyline, CosineClimb, EasedClimb };
   Type type = Type::Level;
   double length_m = 500;                 // Level: horizontal length
   struct Segment {
@@ -26,7 +26,9 @@ struct PathSpec {
   std::vector<Segment> segments;         // Segments: joined end to end
   std::vector<double> way_x, way_alt;    // Polyline: waypoints (x [m], altitude [m], positive up)
   bool smooth = false;                   // Polyline: monotone cubic (PCHIP) instead of straight lines
-  double climb_height_m = 200;           // CosineClimb: h(x) = H (1 - cos(pi x / (2 X)))
+  double climb_height_m = 200;           // CosineClimb: h(x) = H (1 - cos(pi x / (2 X)));
+                                         // EasedClimb: h(x) = H (x/X - sin(pi x/X) / pi), whose slope rises
+                                         //   as a raised cosine from 0 to 2H/X with zero curvature at both ends
   double climb_length_m = 500;           //   X, horizontal length
 };
 

@@ -1,22 +1,26 @@
 # The practical backward transition a user starts from: the paper's manoeuvre (Table II, scenario 2) on a
 # climbing path, planned by Algorithm 1 and refined with the full dynamics (beyond the paper;
-# docs/planner.md, "The refinement stage"). Three choices differ from paper_backward.yaml:
+# docs/planner.md, "The refinement stage"). Four choices differ from paper_backward.yaml:
 #  - the start is the trimmed cruise at 40 m/s (i_w = 3.57 deg, T = 316 N): with the paper's i_w = 0 the
 #    wing lifts only 3.8 kN of the 7.4 kN weight, and with the pitch held and the tilt torque limited the
 #    aircraft must first sink some 20 m below the path;
 #  - the path climbs H = 180 m, the climb paper_backward's Algorithm 1 plan flies (180.7 m);
+#  - the climb is eased in over X = 600 m: the fuselage pitch is held, so climbing at gamma needs the wing
+#    at about gamma + alpha, and at full torque the wing needs some 6 s to rotate the 26 deg of the climb.
+#    The paper's cosine climb curves hardest at the start, and the refined plan fell 9.8 m below it; on the
+#    eased climb it stays within 1.5 m;
 #  - one outer iteration: the refinement, not the gamma* <- gamma loop, makes the plan consistent.
 name: backward
 description: >
-  Backward transition of the paper (scenario 2): V 40 -> 0.1 m/s, i_w(0) = 0 deg. On a level path no
-  trim exists below about 20 m/s within |alpha_e| <= 15 deg, so the path climbs and gravity brakes:
-  h(x) = H (1 - cos(pi x / 2X)) with H = 200 m, X = 500 m (docs/paper-notes.md's best run; the paper: about 200 m).
+  Backward transition of the paper (scenario 2): V 40 -> 0.1 m/s from the trimmed cruise. On a level path
+  no trim exists below about 20 m/s within |alpha_e| <= 15 deg, so the path climbs and gravity brakes:
+  h(x) = H (x/X - sin(pi x/X) / pi) with H = 180 m, X = 600 m, refined with the full dynamics.
 aircraft: ../models/vahana.xml
 
 path:
-  type: cosine_climb
-  height_m: 180            # H
-  length_m: 500            # X, horizontal
+  type: eased_climb        # h(x) = H (x/X - sin(pi x/X) / pi): the slope rises from 0 to 2H/X = 31 deg as a
+  height_m: 180            #   raised cosine, with no curvature at the start, so the torque-limited wing
+  length_m: 600            #   can rotate up as fast as the path turns (docs/planner.md)
 
 mesh:
   steps: 1000
@@ -60,7 +64,7 @@ planner:
 
 refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
   enabled: true
-  path_band_m: 12          # the torque-limited wing cannot follow the path's first curve at 40 m/s: 9.8 m
+  path_band_m: 8           # inactive at the optimum (1.5 m); 5 m gives the same plan in 4x the iterations
   path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
   input_margin: 0.15       # T <= 0.85 T_bar and |M| <= 0.85 M_bar: authority left for the feedback
   alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg

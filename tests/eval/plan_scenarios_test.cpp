@@ -288,6 +288,8 @@ TEST(PlanScenarios, BackwardIsRefinedIntoAFlyablePlanWithThePapersClimb) {
   EXPECT_LE(e.f2, 0.005);
   EXPECT_LE(r.res.residuals.torque_rms, 0.01);
   EXPECT_LE(r.res.refinement.objective, 1.06 * r.res.p1_objective);
+  // on the eased climb the torque-limited wing keeps up with the path (9.8 m below the cosine climb)
+  EXPECT_LE(r.res.refinement.max_path_dev, 5.0);
   // paper_backward's Algorithm 1 plan climbs 180.7 m (docs/paper-notes.md): within 10%
   EXPECT_NEAR(pl.alt[n] - pl.alt[0], 180.7, 18.07);
 }

@@ -72,6 +72,47 @@ TEST(Path, CosineClimbMatchesAnalyticSlopeAndCurvature) {
   EXPECT_EQ(ps.gamma_rate[N - 1], ps.gamma_rate[N - 2]);  // (25), last step
 }
 
+TEST(Path, EasedClimbMatchesAnalyticSlopeAndCurvature) {
+  // h(x) = H (u - sin(pi u) / pi), u = x / X: slope (H/X)(1 - cos(pi u)), curvature zero at both ends
+  PathSpec spec;
+  spec.type = PathSpec::Type::EasedClimb;
+  spec.climb_height_m = 180;
+  spec.climb_length_m = 600;
+  Path path(spec);
+  const double H = 180, X = 600;
+  auto slope = [&](double x) { return H / X * (1 - std::cos(M_PI * x / X)); };
+  auto curv = [&](double x) { return H * M_PI / (X * X) * std::sin(M_PI * x / X); };
+  auto ds = [&](double x) { return std::sqrt(1 + slope(x) * slope(x)); };
+  double s_ref = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double a = X * i / n, b = X * (i + 1) / n;
+    s_ref += (b - a) / 6 * (ds(a) + 4 * ds(0.5 * (a + b)) + ds(b));
+  }
+  EXPECT_NEAR(path.length(), s_ref, 1e-6 * s_ref);
+  EXPECT_NEAR(path.altitude(X), H, 1e-9);
+  EXPECT_NEAR(path.altitude(X / 2), H * (0.5 - 1 / M_PI), 1e-9);
+  EXPECT_NEAR(path.slopeAngle(0), 0, 1e-12);
+  EXPECT_NEAR(path.slopeAngle(X), std::atan(2 * H / X), 1e-9);
+  const int N = 2000;
+  const PathSamples ps = discretisePath(path, uniform(path.length(), N));
+  for (int i = 1; i < N - 1; i += 97) {
+    const double xm = 0.5 * (ps.x[i] + ps.x[i + 1]);
+    EXPECT_NEAR(ps.gamma[i], std::atan(slope(xm)), 2e-6);
+    const double xe = ps.x[i + 1];
+    EXPECT_NEAR(ps.gamma_rate[i], curv(xe) / std::pow(1 + slope(xe) * slope(xe), 1.5), 2e-5);
+  }
+  EXPECT_NEAR(ps.gamma_rate[0], 0, 1e-4);  // no curvature at the start: the climb is eased in
+}
+
+TEST(Path, EasedClimbTooSteepIsRejected) {
+  PathSpec spec;
+  spec.type = PathSpec::Type::EasedClimb;
+  spec.climb_height_m = 6000;  // final slope 2H/X = 24: 87.6 deg, beyond the 85 deg the path accepts
+  spec.climb_length_m = 500;
+  EXPECT_THROW(Path{spec}, PathError);
+}
+
 TEST(Path, PolylineThatDoublesBackIsRejected) {
   PathSpec spec;
   spec.type = PathSpec::Type::Polyline;
