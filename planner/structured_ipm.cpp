@@ -254,6 +254,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
   double pinf = 0, dinf = 0, cinf = 0, mu = 0;
   double pinf_hist[6] = {0, 0, 0, 0, 0, 0};
   double pinf_best = 1e300, pinf_best_before = 1e300;
+  double ap_hist[6] = {1, 1, 1, 1, 1, 1};  // primal step lengths of the last six iterations
   int it = 0;
   for (;; ++it) {
     // ---- evaluate
@@ -315,15 +316,19 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       res.status = SolveStatus::Solved;
       break;
     }
-    // a stalled primal residual while the barrier has vanished, never close to feasible: a point of least
-    // infeasibility
+    // a stalled primal residual while the barrier has vanished and the primal steps are short, never close
+    // to feasible: a point of least infeasibility. Long steps with a stalled residual are no such point: on
+    // P2 the active set of the tube rows still moves along the path a few stages per iteration after the
+    // complementarity has converged, and the curvature of the concave rows (36)-(37) along those steps keeps
+    // the residual at ~1e-3 until the front reaches the start
     pinf_hist[it % 6] = pinf;
     pinf_best = std::min(pinf_best, pinf);
     if (it >= 6) {
       const double before = pinf_hist[(it + 1) % 6];
       pinf_best_before = std::min(pinf_best_before, before);
       const double recent = *std::min_element(pinf_hist, pinf_hist + 6);
-      if (cinf <= s_.tol * sc && pinf_best > s_.feas_tol * s_.acceptable_factor && recent > 0.9 * pinf_best_before) {
+      const double ap_recent = *std::max_element(ap_hist, ap_hist + 6);
+      if (ap_recent < 0.1 && cinf <= s_.tol * sc && pinf_best > s_.feas_tol * s_.acceptable_factor && recent > 0.9 * pinf_best_before) {
         res.status = SolveStatus::Infeasible;
         res.message = "the row residual stalls at " + std::to_string(pinf) + " while complementarity has converged";
         break;
@@ -602,6 +607,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
     const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
     stepLengths(tau, &ap, &ad);
+    ap_hist[it % 6] = ap;
     for (int i = 0; i < n; ++i) {
       w.x[i] += ap * w.dx[i];
       w.sxl[i] += ap * w.dx[i];

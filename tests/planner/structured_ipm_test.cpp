@@ -1,17 +1,24 @@
 // The structured interior-point method: its block-tridiagonal factorisation against a dense solve, and
 // P2-double-dagger against IPOPT (the independent solver) on hundreds of generated problems, feasible and
 // infeasible.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "eval/scenario.h"
 #include "planner/block_tridiagonal.h"
+#include "planner/planner_steps.h"
 #include "planner/tube_program.h"
+#include "sim/aircraft_loader.h"
 
 namespace tiltwing {
 namespace {
@@ -191,6 +198,89 @@ TEST(StructuredIpm, MatchesIpoptOnGeneratedTubePrograms) {
   std::printf("generated tube programs: %d solved (IPOPT %d, structured %d iterations; %d only to the acceptable "
               "tolerance), %d infeasible, %d undecided by IPOPT; %.3f s in IPOPT, %.3f s structured\n", solved, its_a, its_b,
               structured_inaccurate, infeasible, other, time_a, time_b);
+}
+
+// the first two P2 solves of Algorithm 1 on every shipped scenario (coarse mesh, 100 uniform steps before
+// grading), by the structured solver against IPOPT converged tightly; the second solve of each starts warm
+// from that solver's own first solution, around the guess rolled out with IPOPT's torque
+TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
+  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 8u);
+  // scenarios that differ only outside P2 (gusts, evaluation) give the same programs: solved once
+  std::vector<std::vector<double>> seen;
+  int compared = 0;
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    const Scenario sc = loadScenario(file);
+    const AircraftParams p = loadAircraftParams(sc.aircraft);
+    const Path path(sc.path);
+    PlannerSettings s = sc.planner;
+    s.mesh.steps = 100;
+    s.mesh.step_m = 0;
+    const PlannerContext c{p, sc.boundary, s, {}};
+    PlanResult res;
+    const long steps = checkPlannerInputs(c, path);
+    const auto dc = buildDcSplit(c, &res);
+    MeshedP1 m;
+    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
+    const Reference ref{m.ps.gamma, m.ps.gamma_rate};
+    Guess guess;
+    guess.energy = m.p1.energy;
+    InitialGuess ig;
+    ASSERT_TRUE(initialGuess(c, *dc, m.ps, m.p1.tau, ref, &guess, &ig, &res)) << res.diagnosis;
+    TubeProblem tp = tubeProblem(c, m.ps, m.p1.tau, ref, ig.trim);
+    DcPairCache cache;
+    TubeWarmStart warm_a, warm_b;
+    for (int inner = 1; inner <= 2; ++inner) {
+      SCOPED_TRACE("inner iteration " + std::to_string(inner));
+      setUpTube(c, *dc, guess, &cache, &tp, &res);
+      const int n = static_cast<int>(tp.delta.size());
+      if (inner == 1) {
+        // the program's fingerprint: its data and the tube settings that shape it
+        std::vector<double> key = tp.energy;
+        key.insert(key.end(), tp.tau.begin(), tp.tau.end());
+        key.insert(key.end(), tp.gamma_ref.begin(), tp.gamma_ref.end());
+        key.insert(key.end(), tp.alpha_lo.begin(), tp.alpha_lo.end());
+        key.insert(key.end(), tp.alpha_hi.begin(), tp.alpha_hi.end());
+        key.insert(key.end(), {tp.iw0, tp.zeta0, tp.gamma0, s.tube.alpha_e_max, double(s.tube.thrust_limit),
+                               double(s.tube.exact_tilt_step), s.tube.refit_half_width, double(s.tube.has_iw_final),
+                               s.tube.iw_final});
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) break;
+        seen.push_back(key);
+      }
+      TubeSettings ta = s.tube, tb = s.tube;
+      ta.solver = TubeSolver::Ipopt;
+      ta.tol = 1e-12;  // the reference, converged more tightly than the comparison needs (1e-10 is not enough)
+      tb.solver = TubeSolver::Structured;
+      tb.structured_tol = 1e-10;
+      const TubeSolution a = solveTubeProgram(p, tp, ta, &warm_a);
+      const TubeSolution b = solveTubeProgram(p, tp, tb, &warm_b);
+      ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
+      ASSERT_EQ(b.status, SolveStatus::Solved) << b.message;
+      ++compared;
+      EXPECT_NEAR(b.objective, a.objective, 1e-6 * std::fabs(a.objective));
+      std::vector<double> alo, ahi, blo, bhi;
+      tightTube(p, tp, a.iw, &alo, &ahi);
+      tightTube(p, tp, b.iw, &blo, &bhi);
+      // as on the generated programs: i_w at the last two points and the last tube are outside the objective
+      for (int k = 0; k < n; ++k) {
+        if (k < n - 1) ASSERT_NEAR(b.iw[k], a.iw[k], 1e-4 * kDeg) << "k = " << k;
+        ASSERT_NEAR(bhi[k], ahi[k], 1e-4 * kDeg) << "k = " << k;
+        ASSERT_NEAR(blo[k], alo[k], 1e-4 * kDeg) << "k = " << k;
+        ASSERT_NEAR(bhi[k] - blo[k], ahi[k] - alo[k], 1e-6 * kDeg) << "k = " << k;
+      }
+      rolloutGuess(c, m.ps, tp.tau, [&](size_t k, double, double) { return a.torque[k]; }, s.loop.update_energy,
+                   &guess);
+    }
+  }
+  // forward and backward, paper and practical: at least four distinct programs, two solves each
+  std::printf("%d P2 solves compared\n", compared);
+  EXPECT_GE(compared, 8);
 }
 
 }  // namespace
