@@ -47,6 +47,7 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
   alpha_e_max_deg: 15
   thrust_limit: true
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion

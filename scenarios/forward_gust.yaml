@@ -44,6 +44,7 @@ dc:
   mode: per_step           # split at each (E_k, tau_k) (beyond the paper; the table is the paper's)
 
 tube:
+  solver: structured       # block-tridiagonal interior point (docs/planner.md); IPOPT gives the same optimum
   alpha_e_max_deg: 15      # the paper's bound; the refinement keeps alpha_e_margin_deg below it
   thrust_limit: true       # T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md)
   tilt_step: exact         # integrate the tilt dynamics (16) exactly over a step, not (31)'s expansion
