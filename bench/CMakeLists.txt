@@ -23,3 +23,9 @@ target_compile_definitions(batch_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SO
 # P1: the backends' wall time on the level forward problem for N = 1000 ... 10000
 add_executable(speed_profile_bench speed_profile_bench.cpp)
 target_link_libraries(speed_profile_bench PRIVATE tiltwing_planner)
+
+# P2: IPOPT against the structured interior point on a scenario's own programs, and where the structured
+# solver's time per iteration goes
+add_executable(tube_solver_bench tube_solver_bench.cpp)
+target_link_libraries(tube_solver_bench PRIVATE tiltwing_app PkgConfig::IPOPT)
+target_compile_definitions(tube_solver_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
