@@ -269,7 +269,9 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
       tightTube(p, tp, b.iw, &blo, &bhi);
       // as on the generated programs: i_w at the last two points and the last tube are outside the objective
       for (int k = 0; k < n; ++k) {
-        if (k < n - 1) ASSERT_NEAR(b.iw[k], a.iw[k], 1e-4 * kDeg) << "k = " << k;
+        if (k < n - 1) {
+          ASSERT_NEAR(b.iw[k], a.iw[k], 1e-4 * kDeg) << "k = " << k;
+        }
         ASSERT_NEAR(bhi[k], ahi[k], 1e-4 * kDeg) << "k = " << k;
         ASSERT_NEAR(blo[k], alo[k], 1e-4 * kDeg) << "k = " << k;
         ASSERT_NEAR(bhi[k] - blo[k], ahi[k] - alo[k], 1e-6 * kDeg) << "k = " << k;
