@@ -440,6 +440,7 @@ bool innerLoop(const PlannerContext& c, const DcDecomposition& dc, const PathSam
     const auto t0 = Clock::now();
     setUpTube(c, dc, *guess, &cache, tp, res);
     const TubeSolution sol = solveTubeProgram(c.p, *tp, c.s.tube, &warm);
+    const char* solverName = c.s.tube.solver == TubeSolver::Structured ? "structured IPM" : "IPOPT";
     const double t_solve = since(t0);
     res->time_p2 += t_solve;
     IterationRecord rec;
@@ -451,8 +452,8 @@ bool innerLoop(const PlannerContext& c, const DcDecomposition& dc, const PathSam
     rec.time_s = t_solve;
     if (!usable(sol.status)) {
       res->iterations.push_back(rec);
-      c.note(strprintf("P2 outer %d inner %d: %s after %d IPOPT iterations, %.3f s", outer, inner,
-                       toString(sol.status), sol.iterations, t_solve));
+      c.note(strprintf("P2 outer %d inner %d: %s after %d %s iterations, %.3f s", outer, inner,
+                       toString(sol.status), sol.iterations, solverName, t_solve));
       res->status = sol.status;
       res->diagnosis = sol.message;
       // an iteration limit is its own cause: the hint would send the user after the wrong setting
@@ -473,9 +474,9 @@ bool innerLoop(const PlannerContext& c, const DcDecomposition& dc, const PathSam
     rec.tube_width_max_deg = width * kDeg;
     rec.gamma_dev_max_deg = gdev * kDeg;
     res->iterations.push_back(rec);
-    c.note(strprintf("P2 outer %d inner %d: %s in %d IPOPT iterations, objective %.4g, tube width %.3g deg, "
+    c.note(strprintf("P2 outer %d inner %d: %s in %d %s iterations, objective %.4g, tube width %.3g deg, "
                      "max |gamma - gamma*| %.3g deg, %.3f s",
-                     outer, inner, toString(sol.status), sol.iterations, sol.objective, width * kDeg, gdev * kDeg,
+                     outer, inner, toString(sol.status), sol.iterations, solverName, sol.objective, width * kDeg, gdev * kDeg,
                      t_solve));
     res->final_tube_width = width;
     if (width <= c.s.loop.eps_tube) break;
