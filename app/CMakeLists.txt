@@ -8,6 +8,7 @@ add_library(tiltwing_app
   cmd_run.cpp
   cmd_sim.cpp
   cmd_tune.cpp
+  output_paths.cpp
 )
 target_include_directories(tiltwing_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_app PUBLIC tiltwing_eval)

@@ -18,8 +18,10 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/output_paths.h"
 #include "eval/summary.h"
 #include "common/atomic_file.h"
+#include "common/output_lock.h"
 #include "planner/plan_csv.h"
 #include "render/batch_figures.h"
 #include "render/gl_context.h"
@@ -95,7 +97,7 @@ int runBatch(const std::vector<std::string>& args) {
   const auto start = Clock::now();
   CliArgs cli(args, {"--samples", "--seed", "--out", "--threads", "--controllers", "--first-sample", "--plan",
                      "--max-failure-rate"},
-              {"--no-figures"}, 1, 1);
+              {"--no-figures", "--wait"}, 1, 1);
   const Scenario sc = loadScenario(cli.positional()[0]);
   if (!sc.batch.present) {
     throw ScenarioError(sc.file + ": tiltwing batch needs a 'batch:' section with the distributions to sample "
@@ -108,16 +110,26 @@ int runBatch(const std::vector<std::string>& args) {
   const int threads = static_cast<int>(cli.integer("--threads", 0, 0, 1024));
   const double max_failure = cli.number("--max-failure-rate", 1, 0, 1);
   const std::string out = cli.value("--out", sc.output.dir + "/batch");
-  if (out.empty()) throw UsageError("option --out needs a folder");
+  checkOutputFolder(out, "--out");
   const std::vector<ControllerType> types =
       batchControllers(sc, cli.has("--controllers") ? parseControllerList(cli.value("--controllers"), "--controllers")
                                                     : std::vector<ControllerType>{});
   const bool figures = !cli.has("--no-figures") && sc.render.figures;
+  // every file the batch may write (or remove as an earlier batch's), checked against the inputs
+  const std::vector<std::string> kFiles = {"plan.csv", "batch.csv", "comparison.md", "figures/batch_histograms.png",
+                                           "figures/batch_altitude_overlay.png", "figures/batch_comparison.png",
+                                           "summary.json"};
+  std::vector<NamedPath> inputs = scenarioInputs(sc.file, sc.includes, sc.aircraft);
+  if (cli.has("--plan")) inputs.push_back({cli.value("--plan"), "--plan"});
+  std::vector<NamedPath> outputs;
+  for (const std::string& f : kFiles) outputs.push_back({out + "/" + f, "the batch's output " + f});
+  refuseCollisions(inputs, outputs);
 
   // input first: nothing is written for bad input
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   ensureOutputDir(out);
+  const OutputLock lock(out, cli.has("--wait"));
 
   std::cerr << "[batch] " << sc.name << ": samples " << first << ".." << first + samples - 1 << ", seed " << seed
             << ", " << workerCount(threads, static_cast<size_t>(samples)) << " threads, controllers";
@@ -228,6 +240,21 @@ int runBatch(const std::vector<std::string>& args) {
   artifacts["summary"] = out + "/summary.json";
   summary["artifacts"] = artifacts;
   writeSummary(out, summary);
+  // an earlier batch's files that this one did not rewrite (its plan.csv when this one was given
+  // --plan, its figures under --no-figures) describe another batch
+  std::vector<std::string> stale;
+  for (const std::string& f : kFiles) {
+    if (!fs::exists(out + "/" + f) || f == "summary.json") continue;
+    bool written = false;
+    for (const auto& a : artifacts.items()) {
+      if (a.value().is_string()) written = written || a.value() == out + "/" + f;
+      if (a.value().is_object()) {
+        for (const auto& g : a.value()) written = written || g == out + "/" + f;
+      }
+    }
+    if (!written) stale.push_back(f);
+  }
+  removeStaleOutputs(out, stale);
 
   std::cerr << "\n" << table << "\n";
   char line[256];

@@ -1,25 +1,33 @@
 // tiltwing run SCENARIO [--out DIR] [--controller NAME] [--junit FILE] [render options]
 //
 // The main job: plan, simulate, render the video and the figures, evaluate the checks, summarise.
-// Every file is written atomically. A failing stage keeps the complete files of the stages before
-// it, writes summary.json naming the failed stage, and exits with that stage's code (docs/run.md).
+// Every file is written atomically into a staging folder inside the output folder (DIR/.staging.PID),
+// which is moved into place when the run ends: the folder never mixes two runs. A failing stage
+// writes summary.json naming the failed stage and exits with that stage's code (docs/run.md); its
+// complete files replace the folder's contents only if the folder did not hold a complete earlier
+// run, which a failed or interrupted run leaves as it was.
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+
+#include <unistd.h>
 
 #include "eval/checks.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/output_paths.h"
 #include "eval/junit_report.h"
 #include "eval/plan_stage.h"
 #include "eval/sim_stage.h"
 #include "eval/summary.h"
 #include "common/atomic_file.h"
 #include "common/cancellation.h"
+#include "common/output_lock.h"
 #include "planner/plan_csv.h"
 #include "render/figures.h"
 #include "render/gl_context.h"
@@ -33,10 +41,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// the figures writeFigures() makes, by file stem (render/figures.h)
-const char* const kFigureStems[] = {"fig3_time_histories", "fig4_path_thrust", "fig5_tube", "fig6_objective",
-                                    "sim_vs_plan"};
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -124,23 +128,38 @@ struct StageFailure : std::runtime_error {
 class Run {
  public:
   Run(const Scenario& sc, const std::string& out, const std::string& junit, const ControllerSettings& controller,
-      const RenderSettings& render)
-      : sc_(sc), out_(out), junit_(junit), controller_(controller), render_(render) {
+      const RenderSettings& render, const std::string& speed_name)
+      : sc_(sc), out_(out), junit_(junit), controller_(controller), render_(render), speed_name_(speed_name) {
     summary_["scenario"] = sc.name;
     summary_["scenario_file"] = sc.file;
     artifacts_ = nlohmann::json::object();
     stages_ = nlohmann::json::array();
+    staging_ = (fs::path(out_) / (".staging." + std::to_string(::getpid()))).string();
   }
+  ~Run() { discardStaging(); }
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
 
-  int execute();
+  /// The whole run, holding the output folder's lock (`wait`: for another writer to finish).
+  int execute(bool wait);
+
+  /// Every file the run may write or remove (its outputs, the JUnit file last), for the collision check.
+  std::vector<NamedPath> outputs() const;
 
  private:
+  // final names (recorded in summary.json) and the staging names they are written to
   std::string file(const std::string& name) const { return (fs::path(out_) / name).string(); }
-  std::string figureFile(const char* stem) const {
-    return (fs::path(out_) / "figures" / (std::string(stem) + ".png")).string();
-  }
-  std::vector<std::string> allOutputs() const;
-  void removeStale();
+  std::string staged(const std::string& name) const { return (fs::path(staging_) / name).string(); }
+  std::string figureFile(const std::string& stem) const { return file("figures/" + stem + ".png"); }
+  /// The run's outputs inside the folder, relative to it; summary.json last.
+  static std::vector<std::string> folderOutputs();
+  /// Whether the folder holds a complete earlier output (a summary.json not marking a failed run).
+  bool previousComplete() const;
+  /// Removes what killed runs left: staging folders and temporaries of the run's outputs.
+  void removeLeftovers();
+  /// Moves the staged files into the folder, removing the earlier run's files this run did not make.
+  void publish();
+  void discardStaging();
   /// Starts a stage; `persist` also writes the summary so far to disk, marked incomplete.
   void beginStage(const char* name, bool persist);
   void endStage(const std::string& detail);
@@ -158,6 +177,9 @@ class Run {
   std::string out_, junit_;
   ControllerSettings controller_;
   RenderSettings render_;
+  std::string speed_name_;  // "option --speed" or "render.speed", for the frame-count bound
+  std::string staging_;     // DIR/.staging.PID
+  bool keep_previous_ = false;  // a failure leaves the earlier complete run in place
   Clock::time_point start_ = Clock::now(), stage_start_;
   std::string stage_;
   nlohmann::json summary_, artifacts_, stages_;
@@ -165,28 +187,40 @@ class Run {
   bool evaluated_ = false;
 };
 
-std::vector<std::string> Run::allOutputs() const {
-  std::vector<std::string> v = {file("plan.csv"), file("sim.csv"), file("transition.mp4"), file("summary.json")};
-  for (const char* s : kFigureStems) v.push_back(figureFile(s));
-  if (!junit_.empty()) v.push_back(junit_);
+std::vector<std::string> Run::folderOutputs() { return runFolderFiles(); }
+
+std::vector<NamedPath> Run::outputs() const {
+  std::vector<NamedPath> v;
+  for (const std::string& f : folderOutputs()) v.push_back({file(f), "the run's output " + f});
+  if (!junit_.empty()) v.push_back({junit_, "--junit"});
   return v;
 }
 
-// the folder must never mix two runs: a previous run's files go before this one writes any, and so
-// do the temporaries of one that was killed outright (SIGKILL, power loss)
-void Run::removeStale() {
+bool Run::previousComplete() const {
+  const nlohmann::json j = readSummary(out_);
+  if (j.empty()) return false;  // none, or not a summary
+  if (!j.contains("run")) return true;  // written by `tiltwing plan` or `tiltwing sim`
+  const nlohmann::json& r = j["run"];
+  return r.is_object() && r.contains("status") && (r["status"] == "ok" || r["status"] == "checks_failed");
+}
+
+// we hold the folder's lock, so any staging folder or temporary here is a killed run's (SIGKILL,
+// power loss)
+void Run::removeLeftovers() {
   std::vector<std::string> stale;
-  for (const std::string& f : allOutputs()) {
-    if (f != junit_) stale.push_back(f);  // the JUnit file is replaced at the end of every run that gets that far
-  }
   for (const std::string& dir : {out_, file("figures")}) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string name = it->path().filename().string();
+      const bool is_dir = it->is_directory(ec);
+      if (dir == out_ && is_dir && name.compare(0, 9, ".staging.") == 0) {
+        stale.push_back(it->path().string());
+        continue;
+      }
       const size_t tmp = name.find(".tmp.");
       if (tmp == std::string::npos || name.find_first_not_of("0123456789", tmp + 5) != std::string::npos) continue;
-      for (const std::string& f : allOutputs()) {
-        if (fs::path(f).parent_path() == it->path().parent_path() && fs::path(f).filename() == name.substr(0, tmp)) {
+      for (const std::string& f : folderOutputs()) {
+        if (fs::path(file(f)).parent_path() == it->path().parent_path() && fs::path(f).filename() == name.substr(0, tmp)) {
           stale.push_back(it->path().string());
         }
       }
@@ -194,16 +228,39 @@ void Run::removeStale() {
   }
   for (const std::string& f : stale) {
     std::error_code ec;
-    fs::remove(f, ec);
-    if (ec) throw OutputError(f + ": cannot remove the previous run's file: " + ec.message());
+    fs::remove_all(f, ec);
+    if (ec) throw OutputError(f + ": cannot remove a killed run's leftover: " + ec.message());
   }
+}
+
+// each rename is atomic; summary.json, the index of the folder, goes last
+void Run::publish() {
+  for (const std::string& f : folderOutputs()) {
+    std::error_code ec;
+    if (fs::exists(staged(f), ec)) {
+      if (f.compare(0, 8, "figures/") == 0) ensureOutputDir(file("figures"));
+      commitRename(staged(f), file(f));
+    } else {
+      fs::remove(file(f), ec);  // the earlier run's: it must not sit beside this run's files
+      if (ec) throw OutputError(file(f) + ": cannot remove the previous run's file: " + ec.message());
+    }
+  }
+  std::error_code ec;
+  fs::remove(file("figures"), ec);  // only if empty: it may hold the user's files
+  discardStaging();
+}
+
+void Run::discardStaging() {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
 }
 
 void Run::beginStage(const char* name, bool persist) {
   stage_ = name;
   stage_start_ = Clock::now();
-  // a stop requested during a stage that does not poll (the figures) is honoured here
-  throwIfCancelled(name);
+  // a stop requested during a stage that does not poll (the figures) is honoured here; but once
+  // every file is complete, only the summary is left, and the run finishes it and succeeds
+  if (stage_ != "summary") throwIfCancelled(name);
   if (!persist) return;
   // on disk between stages, so that even a crash (or kill -9) leaves a summary saying how far it got
   nlohmann::json s = summary_;
@@ -213,7 +270,7 @@ void Run::beginStage(const char* name, bool persist) {
   nlohmann::json a = artifacts_;
   a["summary"] = file("summary.json");
   s["artifacts"] = a;
-  writeSummary(out_, s);
+  writeSummary(staging_, s);
 }
 
 void Run::endStage(const std::string& detail) {
@@ -271,10 +328,19 @@ int Run::fail(int code, const std::string& message) {
   artifacts_["summary"] = file("summary.json");
   summary_["artifacts"] = artifacts_;
   try {
-    writeSummary(out_, summary_);
-    std::cerr << "[run] " << stage_ << (stopped ? " interrupted" : " failed") << " (exit " << code
-              << "); kept the complete files of earlier stages; " << file("summary.json") << " records it\n";
+    ensureOutputDir(staging_);
+    writeSummary(staging_, summary_);
+    if (keep_previous_) {
+      discardStaging();
+      std::cerr << "[run] " << stage_ << (stopped ? " interrupted" : " failed") << " (exit " << code
+                << "); the complete earlier run in " << out_ << " is kept as it was, this run's files are discarded\n";
+    } else {
+      publish();
+      std::cerr << "[run] " << stage_ << (stopped ? " interrupted" : " failed") << " (exit " << code
+                << "); kept the complete files of earlier stages; " << file("summary.json") << " records it\n";
+    }
   } catch (const std::exception& e) {
+    discardStaging();
     std::cerr << "error: " << e.what() << " (no summary.json)\n";
   }
   return code;
@@ -285,7 +351,7 @@ void Run::renderVideoStage(const mjModel* model, const Plan& plan, const FlightL
   VideoSettings vs = render_.video_settings;
   vs.controller = toString(controller_.type);
   const std::string path = file("transition.mp4");
-  const VideoReport v = renderVideo(model, plan, log, vs, path);
+  const VideoReport v = renderVideo(model, plan, log, vs, staged("transition.mp4"));
   artifacts_["video"] = path;
   summary_["video"] = {{"path", path},
                        {"frames", v.frames},
@@ -310,16 +376,20 @@ void Run::figuresStage(const PlanResult& r, const FlightLog& log) {
   nlohmann::json figs = nlohmann::json::object();
   std::vector<std::string> written;
   try {
-    written = writeFigures(r.plan, toIterationPoints(r.iterations), log, dir, render_.figure_settings);
+    written = writeFigures(r.plan, toIterationPoints(r.iterations), log, staged("figures"), render_.figure_settings);
   } catch (...) {
     // each figure is atomic: list those that were completed before the failure
-    for (const char* s : kFigureStems) {
-      if (fs::exists(figureFile(s))) figs[s] = figureFile(s);
+    for (const std::string& f : folderOutputs()) {
+      if (f.compare(0, 8, "figures/") != 0 || !fs::exists(staged(f))) continue;
+      figs[fs::path(f).stem().string()] = file(f);
     }
     if (!figs.empty()) artifacts_["figures"] = figs;
     throw;
   }
-  for (const std::string& w : written) figs[fs::path(w).stem().string()] = w;
+  for (const std::string& w : written) {
+    const std::string stem = fs::path(w).stem().string();
+    figs[stem] = figureFile(stem);
+  }
   artifacts_["figures"] = figs;
   endStage(std::to_string(written.size()) + " PNG figures -> " + dir + "/");
 }
@@ -346,22 +416,29 @@ int Run::guarded(Body&& body) {
   } catch (const std::exception& e) {
     return fail(kExitInternal, std::string("internal error: ") + e.what());
   } catch (const Cancelled& c) {  // not a std::exception (common/cancellation.h)
-    const int sig = cancelSignal();
-    return fail(kExitInterrupted, std::string("interrupted") +
-                                      (sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : "") +
-                                      " during " + c.where() + "; complete files kept, no partial file left");
+    return fail(kExitInterrupted, std::string("interrupted") + bySignal(cancelSignal()) + " during " + c.where() + "; complete files kept, no partial file left");
   }
 }
 
-int Run::execute() {
+int Run::execute(bool wait) {
   // input first: a bad model is bad input, and nothing is written for bad input
   const UniqueMjModel model = loadModel(sc_.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc_.aircraft);
+  std::error_code ec;
+  const bool created = !fs::exists(out_, ec);
   ensureOutputDir(out_);
+  std::unique_ptr<OutputLock> lock;
+  try {
+    lock = std::make_unique<OutputLock>(out_, wait);
+  } catch (...) {
+    if (created) fs::remove(out_, ec);
+    throw;
+  }
   if (!junit_.empty()) {
     const fs::path parent = fs::path(junit_).parent_path();
     ensureOutputDir(parent.empty() ? "." : parent.string());
   }
+  keep_previous_ = previousComplete();
 
   const VideoSettings& vs = render_.video_settings;
   std::cerr << "[run] " << sc_.name << " (" << sc_.file << ") -> " << out_ << ": plan, sim ("
@@ -373,12 +450,28 @@ int Run::execute() {
 
   // ---- plan: bad input (PlannerInputError) or a stop (Cancelled) leaves the folder untouched ----
   beginStage("plan", false);
-  const PlanResult plan = runPlanStage(sc_, params);
+  PlanResult plan;
+  try {
+    plan = runPlanStage(sc_, params);
+  } catch (...) {  // bad input or a stop: a folder this run created goes again
+    if (created) fs::remove(out_, ec);
+    throw;
+  }
+  // the video's frame count follows from the flight's length: bounded before anything is written
+  if (render_.video && usable(plan.status)) {
+    try {
+      checkVideoFrames(render_.video_settings, plan.duration + sc_.sim.extra_time_s, speed_name_);
+    } catch (const RenderSettingsError& e) {
+      if (created) fs::remove(out_, ec);  // bad input leaves no folder behind (only if still empty)
+      throw UsageError(e.what());
+    }
+  }
   summary_["planner"] = plannerSummary(plan, sc_);
   int code = guarded([&] {
-    removeStale();
+    removeLeftovers();
+    ensureOutputDir(staging_);
     if (!usable(plan.status)) throw StageFailure(kExitPlanFailed, planFailureMessage(plan, sc_));
-    writePlanCsv(plan.plan, file("plan.csv"));
+    writePlanCsv(plan.plan, staged("plan.csv"));
     artifacts_["plan_csv"] = file("plan.csv");
     endStage(std::string(toString(plan.status)) + ", " + std::to_string(plan.plan.size()) + " points, t_f " +
              fmt("%.2f", plan.duration) + " s -> " + file("plan.csv"));
@@ -395,7 +488,7 @@ int Run::execute() {
       throw StageFailure(kExitSimFailed, sc_.file + ": simulation failed (" + toString(sim.status) + "): " +
                                              sim.message + "; sim.csv not written");
     }
-    writeSimCsv(sim.log, file("sim.csv"));
+    writeSimCsv(sim.log, staged("sim.csv"));
     artifacts_["sim_csv"] = file("sim.csv");
     for (const Check& c : sc_.checks) results_.push_back(evaluateCheck(c, summary_));
     evaluated_ = true;
@@ -428,9 +521,19 @@ int Run::execute() {
     summary_["run"] = runObject(code == kExitOk ? "ok" : "checks_failed", code, "",
                                 {{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
     summary_["artifacts"] = artifacts_;
-    writeSummary(out_, summary_);
+    writeSummary(staging_, summary_);
   });
   if (failure >= 0) return failure;
+  try {
+    publish();
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitOutputFailed;
+  }
+  if (cancelRequested()) {
+    std::cerr << "[run] a stop" << bySignal(cancelSignal()) << " came after the last file was complete: the run "
+              << "finished\n";
+  }
   stages_.push_back({{"stage", "summary"}, {"status", "ok"}, {"wall_s", jsonNumber(seconds(stage_start_))}});
   printCheckTable(results_, std::cerr);
   std::string times;
@@ -451,7 +554,7 @@ int runRun(const std::vector<std::string>& args) {
   CliArgs cli(args,
               {"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed",
                "--video-seconds", "--crf", "--samples"},
-              {"--no-video", "--no-figures", "--fxaa", "--no-fxaa"}, 1, 1);
+              {"--no-video", "--no-figures", "--fxaa", "--no-fxaa", "--wait"}, 1, 1);
   const Scenario sc = loadScenario(cli.positional()[0]);
   RenderSettings render = sc.render;
   applyRenderOptions(cli, &render);
@@ -463,10 +566,15 @@ int runRun(const std::vector<std::string>& args) {
     }
   }
   const std::string out = cli.value("--out", sc.output.dir);
-  if (out.empty()) throw UsageError("option --out needs a folder");
-  if (cli.has("--junit") && cli.value("--junit").empty()) throw UsageError("option --junit needs a file name");
-  Run run(sc, out, cli.value("--junit"), controller, render);
-  return run.execute();
+  const std::string junit = cli.value("--junit");
+  // every output checked before any work: usable, and none an input or another output
+  if (cli.has("--out") && out.empty()) throw UsageError("option --out needs a folder, got an empty string");
+  if (cli.has("--junit") && junit.empty()) throw UsageError("option --junit needs a file name, got an empty string");
+  Run run(sc, out, junit, controller, render, cli.has("--speed") ? "option --speed" : "render.speed");
+  refuseCollisions(scenarioInputs(sc.file, sc.includes, sc.aircraft), run.outputs());
+  checkOutputFolder(out, cli.has("--out") ? "--out" : "output.dir");
+  if (!junit.empty()) checkOutputFile(junit, "--junit");
+  return run.execute(cli.has("--wait"));
 }
 
 }  // namespace tiltwing

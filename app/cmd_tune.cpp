@@ -15,6 +15,7 @@
 #include "app/commands.h"
 #include "eval/controller_tuner.h"
 #include "app/exit_codes.h"
+#include "app/output_paths.h"
 #include "common/atomic_file.h"
 #include "sim/aircraft_loader.h"
 
@@ -53,7 +54,10 @@ int runTune(const std::vector<std::string>& args) {
   }
   const int threads = static_cast<int>(cli.integer("--threads", 0, 0, 1024));
   const std::string out = cli.value("--out", sc.output.dir + "/tuned.yaml");
-  if (out.empty()) throw UsageError("option --out needs a file name");
+  std::vector<NamedPath> inputs = scenarioInputs(sc.file, sc.includes, sc.aircraft);
+  if (cli.has("--plan")) inputs.push_back({cli.value("--plan"), "--plan"});
+  refuseCollisions(inputs, {{out, "--out"}});
+  checkOutputFile(out, "--out");
 
   const UniqueMjModel model = loadModel(sc.aircraft);
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);

@@ -1,6 +1,5 @@
 #include "app/commands.h"
 
-#include <csignal>
 #include <iostream>
 
 #include "app/cli.h"
@@ -67,9 +66,7 @@ int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
     return kExitInternal;
   } catch (const Cancelled& c) {
     // a stop is not a failure: the files written so far are complete, the temporaries are gone
-    const int sig = cancelSignal();
-    std::cerr << "tiltwing " << cmd.name << ": interrupted"
-              << (sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : "") << " during " << c.where()
+    std::cerr << "tiltwing " << cmd.name << ": interrupted" << bySignal(cancelSignal()) << " during " << c.where()
               << "; complete files kept, no partial file left\n";
     return kExitInterrupted;
   }

@@ -1,7 +1,9 @@
 // tiltwing: plan, simulate and show tiltwing VTOL transitions.
+#include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,7 @@
 
 namespace {
 
-// SIGINT / SIGTERM: the first asks the long loops to stop (they unwind, removing temporaries, and the
+// SIGINT / SIGTERM / SIGHUP (and SIGPIPE, should it be delivered anyway): the first asks the long loops to stop (they unwind, removing temporaries, and the
 // command exits 130); a second one, for a loop that does not poll, ends the process at once
 extern "C" void onSignal(int sig) {
   if (!tiltwing::cancelRequested()) {
@@ -33,7 +35,47 @@ void installSignalHandlers() {
   sa.sa_flags = SA_RESTART;  // a stop is polled for, so interrupted system calls just resume
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);  // a closed terminal or ssh session
+  // the default actions of these two kill the process mid-write, leaving its temporaries: ignored,
+  // a write to a closed pipe fails with EPIPE (a clean stop, StopOnEpipe below) and one beyond
+  // `ulimit -f` with EFBIG (an output failure, exit 5)
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
+
+// stdout / stderr, unbuffered, straight to the descriptor: when its reader is gone (`| head`), the
+// EPIPE requests a stop like SIGPIPE would, and later output is dropped instead of failing the stream
+class StopOnEpipe : public std::streambuf {
+ public:
+  explicit StopOnEpipe(int fd) : fd_(fd) {}
+
+ protected:
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    std::streamsize left = n;
+    while (left > 0 && !gone_) {
+      const ssize_t w = ::write(fd_, s, static_cast<size_t>(left));
+      if (w < 0 && errno == EINTR) continue;
+      if (w < 0 && errno == EPIPE) {
+        gone_ = true;
+        if (!tiltwing::cancelRequested()) tiltwing::requestCancel(SIGPIPE);
+        break;
+      }
+      if (w <= 0) return n - left;  // another error: the stream reports it as before
+      s += w;
+      left -= w;
+    }
+    return n;
+  }
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char ch = traits_type::to_char_type(c);
+    return xsputn(&ch, 1) == 1 ? c : traits_type::eof();
+  }
+
+ private:
+  int fd_;
+  bool gone_ = false;
+};
 
 void usage(std::ostream& o) {
   o << "usage: tiltwing COMMAND [ARGS]\n\ncommands:\n";
@@ -46,6 +88,10 @@ void usage(std::ostream& o) {
 
 int main(int argc, char** argv) {
   installSignalHandlers();
+  static StopOnEpipe out_buf(STDOUT_FILENO), err_buf(STDERR_FILENO);
+  std::cout.flush();
+  std::cout.rdbuf(&out_buf);
+  std::cerr.rdbuf(&err_buf);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     usage(std::cerr);

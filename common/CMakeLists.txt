@@ -1,8 +1,9 @@
 # common: infrastructure every module uses (all-or-nothing output files, cooperative cancellation,
-# string formatting). Depends on the standard library only.
+# string formatting, the output folder lock). Depends on the standard library only.
 add_library(tiltwing_common
   atomic_file.cpp
   cancellation.cpp
   format.cpp
+  output_lock.cpp
 )
 target_include_directories(tiltwing_common PUBLIC ${PROJECT_SOURCE_DIR})

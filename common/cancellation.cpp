@@ -1,6 +1,7 @@
 #include "common/cancellation.h"
 
 #include <atomic>
+#include <csignal>
 
 namespace tiltwing {
 
@@ -22,6 +23,16 @@ int cancelSignal() noexcept { return g_signal.load(std::memory_order_relaxed); }
 
 void throwIfCancelled(const char* where) {
   if (cancelRequested()) throw Cancelled(where);
+}
+
+const char* bySignal(int signal) noexcept {
+  switch (signal) {
+    case SIGINT: return " by SIGINT";
+    case SIGTERM: return " by SIGTERM";
+    case SIGHUP: return " by SIGHUP";
+    case SIGPIPE: return " by SIGPIPE (the reader of its output went away)";
+    default: return "";
+  }
 }
 
 void resetCancel() noexcept {

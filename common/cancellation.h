@@ -32,6 +32,9 @@ int cancelSignal() noexcept;
 /// Throws Cancelled(where) if a stop was requested.
 void throwIfCancelled(const char* where);
 
+/// " by SIGINT" for the signals that request a stop (INT, TERM, HUP, PIPE), "" for 0 or another.
+const char* bySignal(int signal) noexcept;
+
 /// Clears the flag; for tests (a stopped command is never resumed).
 void resetCancel() noexcept;
 

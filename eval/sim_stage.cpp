@@ -169,11 +169,14 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   return j;
 }
 
-void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name) {
+void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name,
+                     bool keep_planner) {
   ensureOutputDir(dir);
-  nlohmann::json summary = readSummary(dir);
-  if (!summary.contains("scenario")) summary["scenario"] = sc.name;
-  if (!summary.contains("scenario_file")) summary["scenario_file"] = sc.file;
+  const nlohmann::json earlier = readSummary(dir);
+  nlohmann::json summary = nlohmann::json::object();
+  summary["scenario"] = sc.name;
+  summary["scenario_file"] = sc.file;
+  if (keep_planner && earlier.contains("planner")) summary["planner"] = earlier["planner"];
   summary["tracking"] = trackingSummary(r, sc, plan_name);
   const std::string csv = dir + "/sim.csv";
   // sim.csv goes to a temporary name first; both land only if summary.json is written too

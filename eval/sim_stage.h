@@ -30,7 +30,11 @@ SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSett
 /// The `tracking` object of summary.json.
 nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std::string& plan_name);
 
-/// Writes DIR/sim.csv and adds `tracking` to DIR/summary.json: both files change, or neither.
-void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name);
+/// Writes DIR/sim.csv and DIR/summary.json with its `tracking` object: both files change, or neither.
+/// With `keep_planner` (DIR's summary.json is the planning of this scenario's plan just flown), the
+/// summary keeps its `planner` object; every other object of an earlier run is dropped, so that the
+/// summary never mixes runs.
+void writeSimOutputs(const std::string& dir, const SimResult& r, const Scenario& sc, const std::string& plan_name,
+                     bool keep_planner);
 
 }  // namespace tiltwing

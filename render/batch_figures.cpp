@@ -235,8 +235,9 @@ std::vector<long> histogramCounts(const std::vector<double>& values, double lo, 
   const double w = (hi - lo) / h.size();
   for (double v : values) {
     if (!std::isfinite(v)) continue;
-    long b = w > 0 ? static_cast<long>(std::floor((v - lo) / w)) : 0;
-    b = std::clamp(b, 0L, static_cast<long>(h.size()) - 1);
+    // clamped as a double: an outlier of 1e300 must not overflow the conversion
+    const double x = w > 0 ? std::floor((v - lo) / w) : 0;
+    const long b = static_cast<long>(std::clamp(x, 0.0, static_cast<double>(h.size() - 1)));
     ++h[static_cast<size_t>(b)];
   }
   return h;

@@ -22,7 +22,8 @@ int niceAxis(double mn, double mx, float* lo, float* hi, double min_span, int ma
   const double a = std::floor(mn / step + 1e-9) * step, b = std::ceil(mx / step - 1e-9) * step;
   *lo = static_cast<float>(a);
   *hi = static_cast<float>(b);
-  return static_cast<int>(std::lround((b - a) / step)) + 1;
+  const double n = std::round((b - a) / step);  // checked before the conversion (NaN or huge on bad data)
+  return std::isfinite(n) && n >= 0 && n < 1000 ? static_cast<int>(n) + 1 : 2;
 }
 
 void tickFormat(char* fmt, std::size_t n, float lo, float hi, int grid) {

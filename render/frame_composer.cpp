@@ -51,9 +51,9 @@ FrameComposer::FrameComposer(const GlContext& gl, const mjModel* model, const Pl
   t0_ = log.t.front();
   t1_ = log.t.back();
   speed_ = playbackSpeed(s_, t1_ - t0_);
-  double video_s = (t1_ - t0_) / speed_;
-  if (s_.max_duration_s > 0) video_s = std::min(video_s, s_.max_duration_s);
-  frames_ = static_cast<int>(std::floor(video_s * s_.fps + 1e-9)) + 1;
+  // checked before the conversion: --speed 1e-9 once made this -2147483647 frames
+  checkVideoFrames(s_, t1_ - t0_, "render.speed");
+  frames_ = static_cast<int>(videoFrames(s_, t1_ - t0_));
   // the charts get their own opaque band: the 3D scene is not rendered behind them, which
   // saves a quarter of the (multisampled, software) fill work per frame
   scene_vp_ = renderer_.viewport();

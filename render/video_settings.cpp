@@ -1,5 +1,6 @@
 #include "render/video_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -67,6 +68,23 @@ double playbackSpeed(const VideoSettings& s, double flight_s) {
     }
   }
   return 1e6;
+}
+
+double videoFrames(const VideoSettings& s, double flight_s) {
+  double video_s = flight_s / playbackSpeed(s, flight_s);
+  if (s.max_duration_s > 0) video_s = std::min(video_s, s.max_duration_s);
+  return std::floor(video_s * s.fps + 1e-9) + 1;
+}
+
+void checkVideoFrames(const VideoSettings& s, double flight_s, const std::string& speed_name) {
+  const double n = videoFrames(s, flight_s);
+  if (n >= 1 && n <= kMaxVideoFrames) return;
+  const double speed = playbackSpeed(s, flight_s);
+  const double slowest = flight_s * s.fps / (kMaxVideoFrames - 1);
+  throw RenderSettingsError(speed_name + ": a playback speed of " + num(speed) + " makes the video of this " +
+                            num(flight_s) + " s flight " + num(n) + " frames at " + num(s.fps) +
+                            " fps, more than the limit of " + num(kMaxVideoFrames) + " (an hour at 30 fps); use a speed of at least " +
+                            num(slowest) + ", or shorten the video with --video-seconds (render.max_duration_s)");
 }
 
 }  // namespace tiltwing

@@ -46,4 +46,14 @@ void validateVideoSettings(const VideoSettings& s);
 /// The playback speed factor for a flight of `flight_s` seconds: s.speed, or the auto choice.
 double playbackSpeed(const VideoSettings& s, double flight_s);
 
+/// Most frames a video may have: an hour of video at 30 fps.
+constexpr double kMaxVideoFrames = 108000;
+
+/// The number of frames of the video of a `flight_s`-second flight, as a double (it may be huge).
+double videoFrames(const VideoSettings& s, double flight_s);
+
+/// Throws RenderSettingsError, naming the speed as `speed_name` (an option or render.speed), if the
+/// video of a `flight_s`-second flight would have more than kMaxVideoFrames frames (or not a finite count).
+void checkVideoFrames(const VideoSettings& s, double flight_s, const std::string& speed_name);
+
 }  // namespace tiltwing

@@ -30,6 +30,12 @@ namespace {
 
 // number of physics steps in `period`; throws if the period is not a whole multiple of dt
 long stepsPer(double period, double dt, const char* what) {
+  // checked before the conversion: a step of 1e-300 s would overflow std::lround
+  if (!(period / dt <= 1e12)) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "%s period %g s is more than 1e12 physics steps of %g s", what, period, dt);
+    throw SimInputError(buf);
+  }
   const long n = std::lround(period / dt);
   if (n < 1 || std::abs(n * dt - period) > 1e-9 * std::max(1.0, period)) {
     char buf[200];
@@ -76,7 +82,11 @@ TrackingDesign::TrackingDesign(const mjModel* nominal, const AircraftParams& par
   const double t0 = ref_.startTime();
   const double t_end = ref_.endTime() + s.extra_time_s;
   // run to the first log tick at or after the end, so sim.csv keeps its fixed rate to the last row
-  const long log_ticks = static_cast<long>(std::ceil((t_end - t0) / (steps_per_log_ * dt_) - 1e-9));
+  const double log_count = std::ceil((t_end - t0) / (steps_per_log_ * dt_) - 1e-9);
+  if (!(log_count >= 0 && log_count * steps_per_log_ <= 1e12)) {
+    throw SimInputError("the flight of " + std::to_string(t_end - t0) + " s is more than 1e12 physics steps");
+  }
+  const long log_ticks = static_cast<long>(log_count);
   n_steps_ = log_ticks * steps_per_log_;
   consistency_ = planConsistency(params, plan);
 

@@ -51,7 +51,12 @@ void TvlqrController::referenceState(const ReferenceSample& r, double x[kNx]) co
 
 bool TvlqrController::design(const mjModel* m, double t_end, std::string* message) {
   const double h = period();
-  ticks_ = static_cast<size_t>(std::floor((t_end - t0_) / h + 1e-9)) + 1;
+  const double ticks = std::floor((t_end - t0_) / h + 1e-9) + 1;
+  if (!(ticks >= 1 && ticks <= 1e7)) {  // checked before the conversion (the gains are held in memory)
+    if (message) *message = "tvlqr: " + std::to_string(ticks) + " control ticks, outside [1, 1e7]";
+    return false;
+  }
+  ticks_ = static_cast<size_t>(ticks);
   gains_.assign(ticks_ * kGainSize, 0.0);
 
   // linearise at the control period: one transition per tick, with the command held over it

@@ -428,19 +428,27 @@ TEST_F(CliRun, KilledRunLeavesAnIncompleteSummaryAndTheNextRunClearsItsTemporary
   const std::string log = dir_ + "/stderr.txt";
   const int status = signalDuringTheVideo(scenario(), out_, log, SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status)) << slurp(log);
-  // nothing can clean up after SIGKILL: the video's temporary stays, under its temporary name
-  std::set<std::string> files = filesUnder(out_);
+  // nothing can clean up after SIGKILL: the run's staging folder stays, with the video's temporary
+  // under its temporary name; nothing of it was moved into the output folder itself
+  std::string staging;
+  for (const auto& e : fs::directory_iterator(out_)) {
+    EXPECT_EQ(e.path().filename().string().compare(0, 9, ".staging."), 0) << e.path();
+    staging = e.path().filename().string();
+  }
+  ASSERT_FALSE(staging.empty());
+  std::set<std::string> files = filesUnder(out_ + "/" + staging);
   EXPECT_TRUE(anyTemporary(files));
   EXPECT_TRUE(files.count("plan.csv") && files.count("sim.csv") && files.count("summary.json"));
   EXPECT_FALSE(files.count("transition.mp4"));
-  const nlohmann::json j = readJson(out_ + "/summary.json");
+  const nlohmann::json j = readJson(out_ + "/" + staging + "/summary.json");
   EXPECT_EQ(j.at("run").at("status"), "incomplete");
   EXPECT_EQ(j.at("run").at("current_stage"), "video");
   EXPECT_TRUE(j.at("run").at("exit_code").is_null());
-  // the next run into the folder removes it with the previous run's files
+  // the next run into the folder removes it
   const CliResult r = run("run " + scenario() + " --out " + out_ + " --no-video --no-figures");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
+  EXPECT_FALSE(fs::exists(out_ + "/" + staging));
 }
 
 }  // namespace

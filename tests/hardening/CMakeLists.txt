@@ -4,3 +4,11 @@ target_link_libraries(hardening_tests PRIVATE tiltwing_test_support GTest::gtest
 target_compile_definitions(hardening_tests PRIVATE ${TILTWING_TEST_DEFS})
 add_dependencies(hardening_tests tiltwing)
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# the output side: the folder lock, colliding and unusable output paths, bounded frame counts,
+# SIGHUP / SIGPIPE / SIGXFSZ, stale outputs of an earlier run
+add_executable(output_hardening_tests output_hardening_test.cpp)
+target_link_libraries(output_hardening_tests PRIVATE tiltwing_test_support GTest::gtest_main)
+target_compile_definitions(output_hardening_tests PRIVATE ${TILTWING_TEST_DEFS})
+add_dependencies(output_hardening_tests tiltwing)
+gtest_discover_tests(output_hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
