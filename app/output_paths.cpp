@@ -48,7 +48,7 @@ void checkWritableFolder(const std::string& dir, const std::string& what) {
   const bool exists = fs::exists(p, ec);
   while (!fs::exists(p, ec) && p.has_relative_path()) p = p.parent_path();
   const std::string prefix = dir + ": " + (exists ? what : "cannot create " + what);
-  if (!fs::is_directory(p, ec)) throw OutputError(prefix + ": '" + p.string() + "' is not a folder");
+  if (!fs::is_directory(p, ec)) throw OutputError(prefix + ": Not a directory ('" + p.string() + "' is a file)");
   if (::access(p.c_str(), W_OK) != 0) {
     throw OutputError(exists ? dir + ": " + what + " is not writable"
                              : prefix + ": its parent '" + p.string() + "' is not writable");

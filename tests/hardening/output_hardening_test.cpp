@@ -139,10 +139,10 @@ TEST_F(OutputHardening, ASecondWriterIntoALockedFolderIsRefusedWithExitFive) {
 
 TEST_F(OutputHardening, TwoRunsIntoOneFolderDoNotMix) {
   const std::string sc = scenario();
-  // the first run renders a slow video; the second starts while it is busy
+  // the first run renders a video; the second starts while it is busy with it
   const pid_t first = spawn("exec '" + kBinary + "' run '" + sc + "' --out '" + out_ +
-                            "' --width 640 --height 360 --speed 0.5 --no-figures >/dev/null 2>'" + dir_ + "/first.txt'");
-  ASSERT_TRUE(waitFor(dir_ + "/first.txt", "[run] plan ")) << slurp(dir_ + "/first.txt");
+                            "' --width 320 --height 192 --no-figures >/dev/null 2>'" + dir_ + "/first.txt'");
+  ASSERT_TRUE(waitFor(dir_ + "/first.txt", "render ")) << slurp(dir_ + "/first.txt");
   const CliResult second = run("run '" + scenario("other.yaml", "", "19") + "' --out '" + out_ + "' --no-video");
   EXPECT_EQ(second.code, 5) << second.err;
   EXPECT_HAS(second.err, "another tiltwing command is writing into this output folder");
@@ -222,7 +222,7 @@ TEST_F(OutputHardening, UnusableOutputPathsAreNamedBeforeTheWork) {
       {run_sc + "--out '" + dir_ + "/dangling'", 5,
        dir_ + "/dangling: --out is a symbolic link to '" + dir_ + "/nowhere/out', which does not exist"},
       {run_sc + "--out '" + out_ + "' --junit '" + dir_ + "/dangling'", 5, "--junit is a symbolic link to"},
-      {run_sc + "--out '" + dir_ + "/a_file/out'", 5, "cannot create output folder: '" + dir_ + "/a_file' is not a folder"},
+      {run_sc + "--out '" + dir_ + "/a_file/out'", 5, "cannot create output folder: Not a directory ('" + dir_ + "/a_file' is a file)"},
       {"plan '" + sc + "' --out ''", 2, "option --out needs a folder, got an empty string"},
       {"plan '" + sc + "' --out '" + dir_ + "/a_file'", 5, "--out must be a folder, but this is an existing file"},
       {"sim '" + sc + "' --out '" + dir_ + "/dangling'", 5, "--out is a symbolic link to"},

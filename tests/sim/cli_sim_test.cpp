@@ -54,8 +54,11 @@ class CliSim : public ::testing::Test {
 };
 
 TEST_F(CliSim, SuccessWritesSimCsvAndTracking) {
-  std::ofstream(dir_ + "/out/summary.json") << R"({"planner": {"status": "solved"}})";
-  const CliResult r = tiltwing(args(scenario()));
+  // the folder of `tiltwing plan`: its plan.csv, flown, and a summary of the same scenario
+  const std::string sc = scenario();
+  std::filesystem::copy_file(dir_ + "/plan.csv", dir_ + "/out/plan.csv");
+  std::ofstream(dir_ + "/out/summary.json") << R"({"scenario_file": ")" << sc << R"(", "planner": {"status": "solved"}})";
+  const CliResult r = tiltwing("sim '" + sc + "' --plan '" + dir_ + "/out/plan.csv' --out '" + dir_ + "/out'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fileExists(dir_ + "/out/sim.csv"));
   std::ifstream in(dir_ + "/out/summary.json");
