@@ -138,6 +138,8 @@ int runBatch(const std::vector<std::string>& args) {
 
   const std::optional<NominalPlan> plan = nominalPlan(sc, params, cli.value("--plan"));
   if (!plan) return kExitPlanFailed;
+  checkBatchSize(sc, plan->plan, model->opt.timestep, static_cast<double>(samples) * static_cast<double>(types.size()),
+                 "--samples " + std::to_string(samples) + " x " + std::to_string(types.size()) + " controller(s)", true);
 
   BatchReport report;
   report.scenario = &sc;

@@ -65,6 +65,12 @@ int runTune(const std::vector<std::string>& args) {
   ensureOutputDir(parent.empty() ? "." : parent.string());
   const std::optional<NominalPlan> plan = nominalPlan(sc, params, cli.value("--plan"));
   if (!plan) return kExitPlanFailed;
+  // each evaluation flies every sample; the costs before and after, and the validation, fly more
+  const double flights = static_cast<double>(t.samples) * (t.max_evaluations + 2) + 2.0 * t.validation_samples;
+  checkBatchSize(sc, plan->plan, model->opt.timestep, flights,
+                 "--samples " + std::to_string(t.samples) + " x (--max-evals " + std::to_string(t.max_evaluations) +
+                     " + 2) + 2 x --validation-samples " + std::to_string(t.validation_samples),
+                 false);
 
   TuneProblem p;
   p.nominal = model.get();

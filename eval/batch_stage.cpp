@@ -7,6 +7,7 @@
 #include "eval/plan_stage.h"
 #include "eval/sim_stage.h"
 #include "eval/summary.h"
+#include "common/format.h"
 #include "planner/plan_csv.h"
 
 namespace tiltwing {
@@ -47,6 +48,27 @@ std::unique_ptr<TrackingDesign> designController(const mjModel* nominal, const A
     return std::make_unique<TrackingDesign>(nominal, params, plan, sc.sim, c);
   } catch (const SimInputError& e) {
     throw ScenarioError(sc.file + ": simulator settings: " + e.what());
+  }
+}
+
+void checkBatchSize(const Scenario& sc, const Plan& plan, double model_timestep_s, double flights,
+                    const std::string& flights_name, bool traces) {
+  // the products, as doubles: 1e8 samples x 2 controllers x 2e5 steps overflows nothing here
+  constexpr double kMaxSteps = 1e11, kMaxTracePoints = 5e7;
+  const double flight = plan.t.back() - plan.t.front() + sc.sim.extra_time_s;
+  const double dt = sc.sim.timestep_s > 0 ? sc.sim.timestep_s : model_timestep_s;
+  const double steps = flights * (flight / dt);
+  if (!(steps <= kMaxSteps)) {
+    throw ScenarioError(sc.file + ": " + flights_name + " flights of " + strprintf("%g", flight) + " s at a step of " +
+                        strprintf("%g", dt) + " s are " + strprintf("%g", steps) +
+                        " physics steps, more than the limit of " + strprintf("%g", kMaxSteps) + "; use fewer samples");
+  }
+  const double points = flights * (flight * sc.batch.trace_hz + 1);
+  if (traces && sc.batch.trace_hz > 0 && !(points <= kMaxTracePoints)) {
+    throw ScenarioError(sc.file + ": " + flights_name + " flights at batch.trace_hz = " +
+                        strprintf("%g", sc.batch.trace_hz) + " keep " + strprintf("%g", points) +
+                        " altitude-trace points, more than the limit of " + strprintf("%g", kMaxTracePoints) +
+                        "; use fewer samples or a lower batch.trace_hz (0: none)");
   }
 }
 

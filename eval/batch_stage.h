@@ -36,6 +36,12 @@ std::vector<ControllerType> batchControllers(const Scenario& sc, const std::vect
 std::unique_ptr<TrackingDesign> designController(const mjModel* nominal, const AircraftParams& params,
                                                  const Plan& plan, const Scenario& sc, const ControllerSettings& c);
 
+/// Throws ScenarioError if `flights` flights of `plan` (samples x controllers x evaluations) would
+/// exceed 1e11 physics steps in all, or (with `traces`) keep more than 5e7 altitude-trace points
+/// (batch.trace_hz); `flights_name` names the options that set the count ("--samples 1000 x 2 controllers").
+void checkBatchSize(const Scenario& sc, const Plan& plan, double model_timestep_s, double flights,
+                    const std::string& flights_name, bool traces);
+
 /// Samples first .. first + count - 1 of the batch seeded with `seed`.
 std::vector<BatchSample> drawSamples(const Scenario& sc, uint64_t seed, long first, long count);
 

@@ -268,6 +268,33 @@ TEST_F(OutputHardening, TinyPlaybackSpeedsAreBoundedNamingTheOption) {
   EXPECT_EQ(j.at("video").at("frames"), 31);  // 1 s at 30 fps, both ends included
 }
 
+TEST_F(OutputHardening, BatchAndTuneSizesAreBoundedNamingTheOptions) {
+  const std::string sc = batchScenario();
+  const std::string planned = dir_ + "/planned";
+  ASSERT_EQ(run("plan '" + sc + "' --out '" + planned + "'").code, 0);
+  const std::string plan = " --plan '" + planned + "/plan.csv'";
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      // 1e8 flights of ~10 s at the model's 2 ms step: 5e11 steps
+      {"batch '" + sc + "' --out '" + out_ + "' --samples 100000000" + plan,
+       "--samples 100000000 x 1 controller(s) flights of "},
+      // 1e6 flights are 5e9 steps, but 1e8 trace points at 10 Hz
+      {"batch '" + sc + "' --out '" + out_ + "' --samples 1000000" + plan, "altitude-trace points, more than the limit of 5e+07"},
+      {"tune '" + sc + "' --out '" + dir_ + "/tuned.yaml' --samples 100000 --max-evals 100000" + plan,
+       "--samples 100000 x (--max-evals 100000 + 2)"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_HAS(r.err, c.message);
+    EXPECT_EQ(r.err.find("[batch] flying"), std::string::npos) << "refused before flying";
+    EXPECT_TRUE(filesUnder(out_).empty());
+    EXPECT_FALSE(fs::exists(dir_ + "/tuned.yaml"));
+  }
+}
+
 // ---- 5. signals other than INT and TERM ----
 
 TEST_F(OutputHardening, HangupPipeAndFileSizeLimitLeaveThePreviousRunComplete) {
