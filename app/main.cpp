@@ -88,10 +88,10 @@ void usage(std::ostream& o) {
 
 int main(int argc, char** argv) {
   installSignalHandlers();
-  static StopOnEpipe out_buf(STDOUT_FILENO), err_buf(STDERR_FILENO);
+  // never destroyed: the standard streams are flushed after main's statics are gone
   std::cout.flush();
-  std::cout.rdbuf(&out_buf);
-  std::cerr.rdbuf(&err_buf);
+  std::cout.rdbuf(new StopOnEpipe(STDOUT_FILENO));
+  std::cerr.rdbuf(new StopOnEpipe(STDERR_FILENO));
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     usage(std::cerr);
