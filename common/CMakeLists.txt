@@ -3,6 +3,8 @@
 add_library(tiltwing_common
   atomic_file.cpp
   cancellation.cpp
+  decimal_number.cpp
   format.cpp
+  text_file.cpp
 )
 target_include_directories(tiltwing_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/decimal_number.h"
 #include "eval/yaml_reader.h"
 
 namespace tiltwing {
@@ -156,15 +157,10 @@ Check parseCheck(const std::string& text, const std::string& where, const std::s
                                   : "no comparison");
   }
   cur.skipSpace();
-  const std::string rest = text.substr(cur.i);
-  size_t used = 0;
-  try {
-    c.threshold = std::stod(rest, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  while (used < rest.size() && std::isspace(static_cast<unsigned char>(rest[used]))) ++used;
-  if (rest.empty() || used != rest.size() || !std::isfinite(c.threshold)) {
+  std::string rest = text.substr(cur.i);
+  while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.pop_back();
+  // plain decimals, as every number a scenario holds (no 0x1A, no nan)
+  if (parseDecimal(rest, &c.threshold) != DecimalStatus::Ok) {
     throw bad("the threshold '" + rest + "' is not a finite number");
   }
 

@@ -1,10 +1,13 @@
 #include "eval/scenario.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
+
+#include "common/text_file.h"
 
 namespace tiltwing {
 
@@ -161,21 +164,40 @@ void readLoop(YamlMap m, LoopSettings* s) {
   m.finish();
 }
 
+// the name becomes a folder (out/NAME) and a JUnit suite: letters, digits, '.', '_' and '-' only, not
+// starting with '.' (no "..", no hidden folder), so that it cannot climb out of out/ or be empty
+std::string nameProblem(const std::string& name) {
+  constexpr size_t kMaxName = 100;
+  if (name.empty()) return "is empty";
+  if (name.size() > kMaxName) return "is " + std::to_string(name.size()) + " characters long; at most " + std::to_string(kMaxName);
+  if (name[0] == '.') return "starts with '.'";
+  for (unsigned char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '_' || c == '-';
+    if (!ok) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "0x%02X", c);
+      return std::string("holds the character ") + (c >= 0x20 && c < 0x7f ? "'" + std::string(1, char(c)) + "'" : buf);
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 Scenario parseScenario(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw ScenarioError(file + ": the scenario is empty");
+  const YAML::Node root = parseYamlText(text, file);
   YamlMap m(root, file, "");
   Scenario sc;
   sc.file = file;
   sc.includes = m.mergeIncludes("include", fs::path(file).parent_path().string());
   sc.name = m.string("name", fs::path(file).stem().string());
+  if (const std::string why = nameProblem(sc.name); !why.empty()) {
+    const std::string rule = "letters, digits, '.', '_' and '-', not starting with '.'";
+    if (m.has("name")) m.fail("name", "the scenario's name " + why + "; a name is a folder name: " + rule);
+    throw ScenarioError(file + ": the scenario has no 'name' and its file name's stem '" + sc.name + "' " + why +
+                        "; give a 'name' of " + rule);
+  }
   sc.description = m.string("description", "");
   const fs::path base = fs::path(file).parent_path();
   const std::string aircraft = m.requireString("aircraft");
@@ -208,11 +230,9 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
 }
 
 Scenario loadScenario(const std::string& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw ScenarioError(file + ": scenario file does not exist or is not a file");
-  std::ifstream in(file);
-  if (!in) throw ScenarioError(file + ": cannot open scenario file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  const TextFileStatus st = readTextFile(file, kMaxYamlFileBytes, &text);
+  if (st != TextFileStatus::Ok) throw ScenarioError(file + ": scenario file " + describe(st, kMaxYamlFileBytes));
   return parseScenario(text, file);
 }
 

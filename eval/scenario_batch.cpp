@@ -14,6 +14,7 @@
 #include <set>
 #include <string>
 
+#include "common/decimal_number.h"
 #include "eval/batch_metrics.h"
 #include "eval/scenario.h"
 #include "sim/controller_registry.h"
@@ -104,14 +105,9 @@ void readTurbulence(YamlMap m, const WindSettings& wind, TurbulenceDistribution*
   t->w20_mps = readDistribution(m, "w20_mps", Distribution::fixed(w20), 0, 100, false);
   const std::string seed = m.string("seed", "per_sample");
   if (seed != "per_sample") {
-    size_t used = 0;
-    long long v = -1;
-    try {
-      v = std::stoll(seed, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != seed.size() || v < 0 || v > kMaxSeed) {
+    // a decimal whole number (std::stoll alone took " 5" and "+5"); below 2^53 a double holds it exactly
+    double v = -1;
+    if (parseDecimal(seed, &v) != DecimalStatus::Ok || v != std::floor(v) || v < 0 || v > double(kMaxSeed)) {
       m.fail("seed", "expected 'per_sample' or a whole number in [0, 2^53), got '" + seed + "'");
     }
     t->seed_per_sample = false;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "common/decimal_number.h"
 #include "eval/plan_stage.h"
 #include "eval/scenario.h"
 #include "eval/sim_stage.h"
@@ -41,14 +42,8 @@ void readScenery(YamlMap& m, ScenerySettings* s) {
 double readSpeed(YamlMap& m, double def) {
   const std::string text = m.string("speed", def > 0 ? std::to_string(def) : "auto");
   if (text == "auto") return 0;
-  size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v) || v <= 0) {
+  if (parseDecimal(text, &v) != DecimalStatus::Ok || v <= 0) {
     m.fail("speed", "expected 'auto' or a positive playback factor (2 = twice real time), got '" + text + "'");
   }
   return v;

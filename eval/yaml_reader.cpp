@@ -4,6 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
+#include "common/decimal_number.h"
+#include "common/text_file.h"
+
 namespace tiltwing {
 
 namespace {
@@ -78,22 +83,20 @@ std::vector<std::string> YamlMap::mergeIncludes(const char* key, const std::stri
   } else {
     fail(key, "expected a file name or a non-empty list of file names");
   }
+  if (files.size() > kMaxIncludes) {
+    fail(key, std::to_string(files.size()) + " included files; at most " + std::to_string(kMaxIncludes));
+  }
   const std::string include_line = where(n);
   for (const std::string& name : files) {
     const std::string path = name.empty() || name[0] == '/' || base_dir.empty() ? name : base_dir + "/" + name;
-    // a regular file only: /dev/zero or a FIFO would hang the reader
-    std::error_code ec;
-    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-      fail(key, "included file '" + path + "' is not a regular file");
-    }
-    YAML::Node inc;
-    try {
-      inc = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
+    // a regular file only (/dev/zero or a FIFO would hang the reader), of a bounded size
+    std::string text;
+    const TextFileStatus st = readTextFile(path, kMaxYamlFileBytes, &text);
+    if (st == TextFileStatus::Missing || st == TextFileStatus::ReadFailed) {
       fail(key, "cannot open included file '" + path + "'");
-    } catch (const YAML::ParserException& e) {
-      throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
     }
+    if (st != TextFileStatus::Ok) fail(key, "included file '" + path + "' " + describe(st, kMaxYamlFileBytes));
+    const YAML::Node inc = parseYamlText(text, path);
     if (!inc || inc.IsNull()) fail(key, "included file '" + path + "' is empty");
     YamlMap checked(inc, path, "");  // a mapping without duplicate keys
     for (const auto& kv : inc) {
@@ -128,36 +131,21 @@ YAML::Node YamlMap::get(const char* key) {
 double YamlMap::toNumber(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) throw ScenarioError(where(n) + ": key '" + key + "': expected a number");
   const std::string& s = n.Scalar();
-  // YAML's own spellings of NaN and infinity (.nan, .inf, -.Inf, ...) and strtod's (nan, inf, 1e999)
-  const std::string bare = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
-  static const char* const kNonFinite[] = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF"};
-  for (const char* w : kNonFinite) {
-    if (bare == w) {
+  double v = 0;
+  switch (parseDecimal(s, &v)) {
+    case DecimalStatus::Ok:
+      return v;
+    case DecimalStatus::NonFinite:
       throw ScenarioError(where(n) + ": key '" + key + "': must be a finite number, got '" + s +
                           "' (NaN and infinity are not allowed)");
-    }
+    case DecimalStatus::OutOfRange:
+      throw ScenarioError(where(n) + ": key '" + key + "': the number '" + s + "' is out of the range of a double");
+    case DecimalStatus::Syntax:
+      break;
   }
-  double v = 0;
-  size_t used = 0;
-  bool overflow = false;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::out_of_range&) {
-    overflow = true;  // beyond +-1.8e308, or a denormal underflow
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (overflow) {
-    throw ScenarioError(where(n) + ": key '" + key + "': the number '" + s + "' is out of the range of a double");
-  }
-  if (used == 0 || used != s.size()) {
-    throw ScenarioError(where(n) + ": key '" + key + "': expected a number, got '" + s + "'");
-  }
-  if (!std::isfinite(v)) {
-    throw ScenarioError(where(n) + ": key '" + key + "': must be a finite number, got '" + s +
-                        "' (NaN and infinity are not allowed)");
-  }
-  return v;
+  // YAML 1.2 would also read 0x1A, 0o17 or 1_000 as numbers; a scenario takes plain decimals only
+  throw ScenarioError(where(n) + ": key '" + key + "': expected a number, got '" + s +
+                      "' (plain decimals only, like 12, -0.5 or 1e-3)");
 }
 
 double YamlMap::number(const char* key, double def, double lo, double hi) {
@@ -217,6 +205,7 @@ std::vector<double> YamlMap::numbers(const char* key, std::vector<double> def, s
   YAML::Node n = get(key);
   if (!n) return def;
   if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  requireListLength(key, n);
   if (size ? n.size() != size : n.size() == 0) {
     fail(key, size ? "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size())
                    : std::string("expected a non-empty list"));
@@ -235,6 +224,7 @@ std::vector<std::vector<double>> YamlMap::numberTable(const char* key, size_t si
   std::vector<std::vector<double>> out;
   if (!n) return out;
   if (!n.IsSequence() || n.size() == 0) fail(key, "expected a non-empty list of [" + std::to_string(size) + " numbers]");
+  requireListLength(key, n);
   for (const auto& row : n) {
     if (!row.IsSequence() || row.size() != size) {
       throw ScenarioError(where(row) + ": key '" + keyPath(key) + "': each entry must be a list of " +
@@ -259,6 +249,7 @@ std::vector<LocatedString> YamlMap::stringList(const char* key) {
   std::vector<LocatedString> out;
   if (!n) return out;
   if (!n.IsSequence()) fail(key, "expected a list");
+  requireListLength(key, n);
   for (size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar()) {
       throw ScenarioError(where(n[i]) + ": key '" + keyPath(key) + "[" + std::to_string(i) + "]': expected a string");
@@ -285,6 +276,7 @@ std::vector<YamlMap> YamlMap::mapList(const char* key) {
   std::vector<YamlMap> out;
   if (!n) return out;
   if (!n.IsSequence()) fail(key, "expected a list");
+  requireListLength(key, n);
   for (size_t i = 0; i < n.size(); ++i) {
     out.emplace_back(n[i], fileOf(key), keyPath(key) + "[" + std::to_string(i) + "]");
   }
@@ -300,13 +292,37 @@ void YamlMap::finish() const {
   }
 }
 
-YAML::Node loadYamlFile(const std::string& file) {
+YAML::Node parseYamlText(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
   try {
-    return YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(file + ": cannot open scenario file");
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this one is "bad file"
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML nests too deeply (" + std::to_string(e.depth()) +
+                        " levels of lists and mappings reached the parser's limit); a scenario needs a few");
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw ScenarioError(file + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) + ": the file holds " +
+                        std::to_string(docs.size()) +
+                        " YAML documents (separated by '---'); a scenario is one document");
+  }
+  return docs.empty() ? YAML::Node() : docs[0];
+}
+
+YAML::Node loadYamlFile(const std::string& file, const std::string& what) {
+  std::string text;
+  const TextFileStatus st = readTextFile(file, kMaxYamlFileBytes, &text);
+  if (st != TextFileStatus::Ok) throw ScenarioError(file + ": " + what + " " + describe(st, kMaxYamlFileBytes));
+  return parseYamlText(text, file);
+}
+
+void YamlMap::requireListLength(const char* key, const YAML::Node& list) const {
+  if (list.size() > kMaxListLength) {
+    fail(key, "a list of " + std::to_string(list.size()) + " entries; at most " + std::to_string(kMaxListLength) +
+                  " are supported");
   }
 }
 

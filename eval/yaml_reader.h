@@ -29,6 +29,12 @@ struct LocatedString {
 /// A YAML mapping being read; call finish() once all known keys are read.
 class YamlMap {
  public:
+  /// Longest list any key may hold (checks, waypoints, segments, gusts, ...): a scenario is written
+  /// by hand, and two million `checks:` once took 2 GB and 24 s.
+  static constexpr size_t kMaxListLength = 10000;
+  /// Most files one `include` may name.
+  static constexpr size_t kMaxIncludes = 16;
+
   /// Wraps `node` (must be a map) found at dotted `path` in `file`.
   YamlMap(YAML::Node node, std::string file, std::string path);
 
@@ -82,6 +88,8 @@ class YamlMap {
   const std::string& fileOf(const char* key) const;
   std::string keyPath(const char* key) const;
   double toNumber(const YAML::Node& n, const std::string& key) const;
+  /// Refuses a list longer than kMaxListLength.
+  void requireListLength(const char* key, const YAML::Node& list) const;
 
   YAML::Node node_;
   std::string file_, path_;
@@ -89,7 +97,15 @@ class YamlMap {
   std::map<std::string, std::string> origin_;  // included sections: key -> file
 };
 
-/// Parses a YAML file; syntax errors become ScenarioError with file and line.
-YAML::Node loadYamlFile(const std::string& file);
+/// Largest scenario or included file, in bytes (the shipped ones are a few KiB).
+constexpr size_t kMaxYamlFileBytes = 1u << 20;
+
+/// Parses YAML text holding exactly one document; syntax errors, a nesting too deep for the
+/// parser and a second document (`---`) become ScenarioError with `file` and the line.
+YAML::Node parseYamlText(const std::string& text, const std::string& file);
+
+/// Reads (at most kMaxYamlFileBytes, a UTF-8 BOM dropped) and parses a YAML file; `what` names it in
+/// errors ("scenario file", "included file").
+YAML::Node loadYamlFile(const std::string& file, const std::string& what);
 
 }  // namespace tiltwing

@@ -58,6 +58,12 @@ UniqueMjModel loadModel(const std::string& path) {
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
     throw ModelError(path + ": cannot load MJCF model: not a regular file");
   }
+  // and reads it whole: a bound like the scenario's (the shipped models are under 100 KiB)
+  constexpr std::uintmax_t kMaxModelBytes = 16u << 20;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxModelBytes) {
+    throw ModelError(path + ": cannot load MJCF model: the file is larger than 16 MiB, the limit for a model");
+  }
   char err[1024] = "";
   UniqueMjModel m;
   std::string warning;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/decimal_number.h"
+#include "common/text_file.h"
 
 namespace tiltwing {
 
@@ -67,7 +69,9 @@ SimLog parseSimCsv(const std::string& text, const std::string& name) {
       "t_s", "x_m", "alt_m", "V_mps", "gamma_deg", "theta_deg", "iw_deg", "alpha_deg", "alpha_e_deg", "T_N", "M_Nm",
       "T_ff_N", "M_ff_Nm", "wind_x_mps", "wind_z_mps", "x_ref_m", "alt_ref_m", "V_ref_mps", "iw_ref_deg",
       "gamma_lo_deg", "gamma_hi_deg"};
-  std::istringstream in(text);
+  std::string body = text;
+  stripUtf8Bom(&body);
+  std::istringstream in(body);
   std::string line;
   if (!std::getline(in, line)) throw SimLogError(name + ": empty sim.csv");
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -87,12 +91,10 @@ SimLog parseSimCsv(const std::string& text, const std::string& name) {
       if (pos == std::string::npos) throw SimLogError(where + "expected " + std::to_string(kCols) + " columns");
       const size_t end = line.find(',', pos);
       const std::string cell = line.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-      char* e = nullptr;
-      const double v = std::strtod(cell.c_str(), &e);
-      if (cell.empty() || e != cell.c_str() + cell.size()) {
-        throw SimLogError(where + "column '" + names[c] + "' is not a number");
-      }
-      if (!std::isfinite(v)) throw SimLogError(where + "column '" + names[c] + "' is not finite");
+      double v = 0;
+      const DecimalStatus st = parseDecimal(cell, &v);  // plain decimals, as plan.csv
+      if (st == DecimalStatus::Syntax) throw SimLogError(where + "column '" + names[c] + "' is not a number");
+      if (st != DecimalStatus::Ok) throw SimLogError(where + "column '" + names[c] + "' is not finite");
       cols[c]->push_back(v / (kIsAngle[c] ? kDeg : 1.0));
       pos = end == std::string::npos ? std::string::npos : end + 1;
     }
