@@ -7,6 +7,7 @@ add_library(tiltwing_planner
   path.cpp
   path_mesh.cpp
   plan_csv.cpp
+  plan_integrity.cpp
   planner.cpp
   planner_steps.cpp
   polynomial.cpp

@@ -4,10 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <vector>
 
 #include "common/atomic_file.h"
+#include "common/decimal_number.h"
+#include "common/text_file.h"
+#include "planner/plan_integrity.h"
 
 namespace tiltwing {
 
@@ -54,8 +58,10 @@ void writePlanCsv(const Plan& plan, const std::string& path) {
   f.commit();
 }
 
-Plan parsePlanCsv(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
+Plan parsePlanCsv(const std::string& text, const std::string& name, std::vector<std::string>* warnings) {
+  std::string body = text;
+  stripUtf8Bom(&body);  // as the scenario reader does: editors on Windows write one
+  std::istringstream in(body);
   std::string line;
   if (!std::getline(in, line)) throw PlanFileError(name + ": empty plan file");
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -74,13 +80,13 @@ Plan parsePlanCsv(const std::string& text, const std::string& name) {
     for (int c = 0; c < kCols; ++c) {
       const size_t end = line.find(',', pos);
       const std::string cell = line.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-      const char* b = cell.c_str();
-      char* e = nullptr;
-      const double v = std::strtod(b, &e);
-      if (cell.empty() || e != b + cell.size()) {
+      double v = 0;
+      // plain decimals only: strtod alone would also take 0x1A, " 1" or "infinity"
+      const DecimalStatus st = parseDecimal(cell, &v);
+      if (st == DecimalStatus::Syntax) {
         throw PlanFileError(name + ":" + std::to_string(lineno) + ": column '" + names[c] + "' is not a number");
       }
-      if (!std::isfinite(v)) {
+      if (st != DecimalStatus::Ok) {
         throw PlanFileError(name + ":" + std::to_string(lineno) + ": column '" + names[c] + "' is not finite");
       }
       r.push_back(v);
@@ -110,15 +116,22 @@ Plan parsePlanCsv(const std::string& text, const std::string& name) {
     const auto cols = columns(p, k);
     for (int c = 0; c < kCols; ++c) *cols[c] = rows[k][c] / (kIsAngle[c] ? kDeg : 1.0);
   }
+  const std::vector<std::string> w = checkPlanIntegrity(p, name);
+  if (warnings) warnings->insert(warnings->end(), w.begin(), w.end());
   return p;
 }
 
 Plan readPlanCsv(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw PlanFileError(path + ": cannot open plan file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parsePlanCsv(ss.str(), path);
+  std::string text;
+  const TextFileStatus st = readTextFile(path, kMaxPlanCsvBytes, &text);
+  if (st == TextFileStatus::Missing || st == TextFileStatus::ReadFailed) {
+    throw PlanFileError(path + ": cannot open plan file");
+  }
+  if (st != TextFileStatus::Ok) throw PlanFileError(path + ": plan file " + describe(st, kMaxPlanCsvBytes));
+  std::vector<std::string> warnings;
+  Plan p = parsePlanCsv(text, path, &warnings);
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+  return p;
 }
 
 }  // namespace tiltwing

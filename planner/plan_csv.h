@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "planner/plan.h"
 
@@ -20,10 +21,15 @@ class PlanFileError : public std::runtime_error {
 /// Writes plan.csv atomically (degrees in the angle columns).
 void writePlanCsv(const Plan& plan, const std::string& path);
 
-/// Reads and validates plan.csv text; `name` labels errors.
-Plan parsePlanCsv(const std::string& text, const std::string& name);
+/// Largest plan.csv read, in bytes (about 700 000 rows; the shipped scenarios' plans are under 1 MiB).
+constexpr size_t kMaxPlanCsvBytes = 128u << 20;
 
-/// Reads and validates a plan.csv file.
+/// Reads and validates plan.csv text (a UTF-8 BOM is skipped); `name` labels errors. The plan's
+/// internal consistency is checked too (planner/plan_integrity.h): refused above its thresholds,
+/// and its warnings appended to `*warnings` when given.
+Plan parsePlanCsv(const std::string& text, const std::string& name, std::vector<std::string>* warnings = nullptr);
+
+/// Reads and validates a plan.csv file (at most kMaxPlanCsvBytes); warnings go to stderr.
 Plan readPlanCsv(const std::string& path);
 
 }  // namespace tiltwing

@@ -336,9 +336,14 @@ TEST_F(Hardening, PlansFarOutsideTheAircraftsLimitsOrTooLongAreBadInput) {
   std::string line;
   size_t rows = 0;
   while (std::getline(in, line)) ++rows;
+  // (now refused on load: one row per 3e9 s is not a plan; input_hardening_test.cpp has that class)
   r = run("sim '" + sc + "' --plan '" + planWithCell(rows - 1, "t_s", "1e12") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_HAS(r.err, "the plan lasts 1e+12 s (plus 0 s of sim.extra_time_s): more than the simulator's limit of 3600 s");
+  EXPECT_HAS(r.err, "edited.csv: " + std::to_string(rows - 1) + " rows over 1e+12 s of flight");
+  // a consistent plan beyond the simulator's hour
+  r = run("sim '" + scenario("", "sim:\n  extra_time_s: 3600\n") + "' --plan '" + plan() + "' --out '" + out_ + "'");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_HAS(r.err, "s (plus 3600 s of sim.extra_time_s): more than the simulator's limit of 3600 s");
   // within the hour, but too many rows, or too many steps, to hold or to wait for
   r = run("sim '" + scenario("", "sim:\n  log_hz: 10000\n  extra_time_s: 3000\n") + "' --plan '" + plan() +
           "' --out '" + out_ + "'");
