@@ -91,11 +91,8 @@ std::vector<BatchPanel> panelsOf(const BatchReport& r) {
 
 }  // namespace
 
-int runBatch(const std::vector<std::string>& args) {
+int runBatch(const CliArgs& cli) {
   const auto start = Clock::now();
-  CliArgs cli(args, {"--samples", "--seed", "--out", "--threads", "--controllers", "--first-sample", "--plan",
-                     "--max-failure-rate"},
-              {"--no-figures"}, 1, 1);
   const Scenario sc = loadScenario(cli.positional()[0]);
   if (!sc.batch.present) {
     throw ScenarioError(sc.file + ": tiltwing batch needs a 'batch:' section with the distributions to sample "

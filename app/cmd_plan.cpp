@@ -13,8 +13,7 @@
 
 namespace tiltwing {
 
-int runPlan(const std::vector<std::string>& args) {
-  CliArgs cli(args, {"--out"}, {}, 1, 1);
+int runPlan(const CliArgs& cli) {
   const Scenario sc = loadScenario(cli.positional()[0]);
   const std::string out = cli.value("--out", sc.output.dir);
   const AircraftParams params = loadAircraftParams(sc.aircraft);

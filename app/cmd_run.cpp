@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/decimal_number.h"
 #include "eval/checks.h"
 #include "app/cli.h"
 #include "app/commands.h"
@@ -78,14 +79,8 @@ void applyRenderOptions(const CliArgs& cli, RenderSettings* r) {
   v.camera = cli.value("--camera", v.camera);
   if (cli.has("--speed")) {
     const std::string text = cli.value("--speed");
-    size_t used = 0;
     double f = 0;
-    try {
-      f = text == "auto" ? 0 : std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (text != "auto" && (used == 0 || used != text.size() || !(f > 0))) {
+    if (text != "auto" && (parseDecimal(text, &f) != DecimalStatus::Ok || !(f > 0))) {
       throw UsageError("option --speed expects 'auto' or a positive playback factor (2 = twice real time), got '" +
                        text + "'");
     }
@@ -447,11 +442,7 @@ int Run::execute() {
 
 }  // namespace
 
-int runRun(const std::vector<std::string>& args) {
-  CliArgs cli(args,
-              {"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed",
-               "--video-seconds", "--crf", "--samples"},
-              {"--no-video", "--no-figures", "--fxaa", "--no-fxaa"}, 1, 1);
+int runRun(const CliArgs& cli) {
   const Scenario sc = loadScenario(cli.positional()[0]);
   RenderSettings render = sc.render;
   applyRenderOptions(cli, &render);

@@ -17,8 +17,7 @@
 
 namespace tiltwing {
 
-int runSim(const std::vector<std::string>& args) {
-  CliArgs cli(args, {"--plan", "--out", "--controller"}, {}, 1, 1);
+int runSim(const CliArgs& cli) {
   const Scenario sc = loadScenario(cli.positional()[0]);
   const std::string out = cli.value("--out", sc.output.dir);
   const std::string plan_name = cli.value("--plan", out + "/plan.csv");

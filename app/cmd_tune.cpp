@@ -30,11 +30,8 @@ std::string fmt(const char* f, double v) {
 
 }  // namespace
 
-int runTune(const std::vector<std::string>& args) {
+int runTune(const CliArgs& cli) {
   const auto start = std::chrono::steady_clock::now();
-  CliArgs cli(args, {"--samples", "--seed", "--out", "--threads", "--max-evals", "--algorithm", "--validation-samples",
-                     "--plan"},
-              {}, 1, 1);
   const Scenario sc = loadScenario(cli.positional()[0]);
   if (!sc.batch.present) {
     throw ScenarioError(sc.file + ": tiltwing tune draws its gust samples from the 'batch:' section, which this "

@@ -18,21 +18,29 @@ namespace tiltwing {
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"plan", "plan a robust minimum-energy transition (paper's Algorithm 1)",
-       "tiltwing plan SCENARIO [--out DIR]", runPlan},
+       "tiltwing plan SCENARIO [--out DIR]", {{"--out"}, {}}, runPlan},
       {"sim", "replay a plan in MuJoCo under a tracking controller, with wind",
-       "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr]", runSim},
+       "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr]",
+       {{"--plan", "--out", "--controller"}, {}}, runSim},
       {"run", "the main job: plan, simulate, render video and figures, check thresholds, summarise",
        "tiltwing run SCENARIO [--out DIR] [--controller open_loop|tvlqr] [--junit FILE] [--no-video] [--no-figures]\n"
        "                      [--camera side|chase|wide] [--width W] [--height H] [--fps N] [--crf N]\n"
        "                      [--speed auto|FACTOR] [--video-seconds S] [--samples N] [--fxaa|--no-fxaa]",
+       {{"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed", "--video-seconds",
+         "--crf", "--samples"},
+        {"--no-video", "--no-figures", "--fxaa", "--no-fxaa"}},
        runRun},
       {"batch", "Monte Carlo robustness: fly many gust and model-error samples of one plan, per controller",
        "tiltwing batch SCENARIO [--samples N] [--seed S] [--out DIR] [--threads T] [--controllers open_loop,tvlqr]\n"
        "                        [--first-sample K] [--plan FILE] [--no-figures] [--max-failure-rate R]",
+       {{"--samples", "--seed", "--out", "--threads", "--controllers", "--first-sample", "--plan", "--max-failure-rate"},
+        {"--no-figures"}},
        runBatch},
       {"tune", "tune the tvlqr weights with NLopt (derivative-free) on a fixed set of gust samples",
        "tiltwing tune SCENARIO [--samples N] [--seed S] [--out FILE.yaml] [--threads T] [--max-evals N]\n"
        "                       [--algorithm bobyqa|cobyla] [--validation-samples N] [--plan FILE]",
+       {{"--samples", "--seed", "--out", "--threads", "--max-evals", "--algorithm", "--validation-samples", "--plan"},
+        {}},
        runTune},
   };
   return list;
@@ -40,7 +48,7 @@ const std::vector<Command>& commands() {
 
 int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
   try {
-    return cmd.run(args);
+    return cmd.run(CliArgs(args, cmd.options));
   } catch (const UsageError& e) {
     std::cerr << "tiltwing " << cmd.name << ": " << e.what() << "\nusage: " << cmd.usage << "\n";
     return kExitBadInput;

@@ -1,23 +1,26 @@
 #!/usr/bin/env bash
-# libFuzzer job: builds the two fuzz targets (CMakePresets.json "fuzz": clang 14, ASan + UBSan),
+# libFuzzer job: builds the three fuzz targets (CMakePresets.json "fuzz": clang 14, ASan + UBSan),
 # seeds their corpora from scenarios/*.yaml and tests/fuzz/corpus/ (plus a fresh plan.csv when
-# build/bin/tiltwing exists), and runs each for FUZZ_SECONDS (default 60). Prints the executions
+# build/bin/tiltwing exists), and runs each for FUZZ_SECONDS (default 40: CI's budget). Prints the executions
 # per target; fails if a target found a crash, a leak or a hang, leaving the input under
 # build-fuzz/run/ to be added to tests/fuzz/regressions/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${FUZZ_SECONDS:-60}"
+seconds="${FUZZ_SECONDS:-40}"
 bash scripts/install-deps.sh
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j"$(nproc)" >build-fuzz/build.log 2>&1 || { tail -40 build-fuzz/build.log; exit 1; }
 
 work=build-fuzz/run
 rm -rf "$work"
-mkdir -p "$work/corpus_scenario" "$work/corpus_plan_csv" "$work/artifacts"
+targets="scenario plan_csv cli"
+mkdir -p "$work/artifacts"
+for target in $targets; do
+  mkdir -p "$work/corpus_$target"
+  cp tests/fuzz/corpus/$target/* "$work/corpus_$target/" 2>/dev/null || true
+  cp tests/fuzz/regressions/$target/* "$work/corpus_$target/" 2>/dev/null || true
+done
 cp scenarios/*.yaml "$work/corpus_scenario/"
-cp tests/fuzz/corpus/plan_csv/* "$work/corpus_plan_csv/"
-cp tests/fuzz/regressions/scenario/* "$work/corpus_scenario/" 2>/dev/null || true
-cp tests/fuzz/regressions/plan_csv/* "$work/corpus_plan_csv/" 2>/dev/null || true
 rm -f "$work"/corpus_*/README.md
 if [ -x build/bin/tiltwing ]; then
   # a real plan, cut to its first rows (libFuzzer mutates small inputs faster)
@@ -27,7 +30,7 @@ if [ -x build/bin/tiltwing ]; then
 fi
 
 status=0
-for target in scenario plan_csv; do
+for target in $targets; do
   log="$work/fuzz_$target.log"
   # -timeout: an input slower than 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug too
   if ! "build-fuzz/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "app/cli.h"
+#include "app/commands.h"
 #include "eval/scenario.h"
 #include "planner/plan_csv.h"
 #include "tests/fuzz/fuzz_inputs.h"
@@ -51,6 +53,18 @@ TEST(FuzzRegressions, PlanCsvInputsAreAcceptedOrRefusedAsBadInput) {
   RecordProperty("inputs", static_cast<int>(files.size()));
 }
 
+TEST(FuzzRegressions, CommandLineInputsAreAcceptedOrRefusedAsUsageErrors) {
+  const auto files = filesIn(kFuzzDir + "/regressions/cli");
+  for (const fs::path& p : files) EXPECT_EQ(replay(fuzzCommandLine, p), "") << p;
+  RecordProperty("inputs", static_cast<int>(files.size()));
+}
+
+TEST(FuzzSeeds, TheCommandLineSeedsParse) {
+  const auto files = filesIn(kFuzzDir + "/corpus/cli");
+  ASSERT_GE(files.size(), 5u);
+  for (const fs::path& p : files) EXPECT_EQ(replay(fuzzCommandLine, p), "") << p;
+}
+
 TEST(FuzzSeeds, EveryShippedScenarioParses) {
   const auto files = filesIn(kSource + "/scenarios", ".yaml");
   ASSERT_FALSE(files.empty());
@@ -91,6 +105,35 @@ TEST(FuzzInputs, MalformedPlanCsvIsRefusedWithTheLineAndColumn) {
   EXPECT_EQ(refusal(row0 + row0), "p.csv:3: s_m must increase");
   EXPECT_EQ(refusal(row0), "p.csv: a plan needs at least 2 rows");
   EXPECT_EQ(refusal(""), "p.csv: a plan needs at least 2 rows");
+}
+
+// what fuzz_cli explores, by hand: a refusal names the option and the reason
+TEST(FuzzInputs, BadCommandLinesAreRefusedNamingTheOption) {
+  const Command* batch = nullptr;
+  for (const Command& c : commands()) {
+    if (std::string(c.name) == "batch") batch = &c;
+  }
+  ASSERT_NE(batch, nullptr);
+  auto refusal = [&](const std::vector<std::string>& args, const char* integer_opt = nullptr) {
+    try {
+      const CliArgs cli(args, batch->options);
+      if (integer_opt) cli.integer(integer_opt, 0, 1, 100000000);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "--out", "D"}), "option --samples needs a value (found the option --out after it)");
+  EXPECT_EQ(refusal({"s.yaml", "--samples"}), "option --samples needs a value");
+  EXPECT_EQ(refusal({"s.yaml", "--samples=--out"}, "--samples"), "option --samples expects a whole number, got '--out'");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "0x1A"}, "--samples"), "option --samples expects a whole number, got '0x1A'");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", " 5"}, "--samples"), "option --samples expects a whole number, got ' 5'");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "0"}, "--samples"), "option --samples = 0 is outside [1, 100000000]");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "1e300"}, "--samples"), "option --samples = 1e300 is outside [1, 100000000]");
+  EXPECT_EQ(refusal({"s.yaml", "--no-figures=yes"}), "option --no-figures takes no value (got '--no-figures=yes')");
+  EXPECT_EQ(refusal({"s.yaml", "-n", "5"}), "unknown option -n (options are spelled --name)");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "-5"}, "--samples"), "option --samples = -5 is outside [1, 100000000]");
+  EXPECT_EQ(refusal({"s.yaml", "--samples", "1e2"}, "--samples"), "accepted");
 }
 
 }  // namespace
