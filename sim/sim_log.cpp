@@ -109,11 +109,11 @@ SimLog parseSimCsv(const std::string& text, const std::string& name) {
 }
 
 SimLog readSimCsv(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw SimLogError(path + ": cannot open sim.csv");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parseSimCsv(ss.str(), path);
+  std::string text;
+  const TextFileStatus st = readTextFile(path, kMaxSimCsvBytes, &text);
+  if (st == TextFileStatus::Missing || st == TextFileStatus::ReadFailed) throw SimLogError(path + ": cannot open sim.csv");
+  if (st != TextFileStatus::Ok) throw SimLogError(path + ": sim.csv " + describe(st, kMaxSimCsvBytes));
+  return parseSimCsv(text, path);
 }
 
 }  // namespace tiltwing

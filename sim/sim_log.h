@@ -41,7 +41,10 @@ void writeSimCsv(const SimLog& log, const std::string& path);
 /// Parses and validates sim.csv text (angles back to radians); `name` labels errors. Throws SimLogError.
 SimLog parseSimCsv(const std::string& text, const std::string& name);
 
-/// Reads and validates a sim.csv file; throws SimLogError.
+/// Largest sim.csv read, in bytes: the simulator's 2 million rows at most, about 250 bytes each.
+constexpr size_t kMaxSimCsvBytes = 512u << 20;
+
+/// Reads and validates a sim.csv file (at most kMaxSimCsvBytes, a UTF-8 BOM skipped); throws SimLogError.
 SimLog readSimCsv(const std::string& path);
 
 }  // namespace tiltwing
