@@ -16,8 +16,7 @@
 
 namespace tiltwing {
 
-int runPlan(const std::vector<std::string>& args) {
-  CliArgs cli(args, {"--out"}, {"--wait"}, 1, 1);
+int runPlan(const CliArgs& cli) {
   const Scenario sc = loadScenario(cli.positional()[0]);
   const std::string out = cli.value("--out", sc.output.dir);
   // the outputs, and the earlier run's files that a new plan makes stale, checked before planning

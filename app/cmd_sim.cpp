@@ -41,8 +41,7 @@ bool samePath(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-int runSim(const std::vector<std::string>& args) {
-  CliArgs cli(args, {"--plan", "--out", "--controller"}, {"--wait"}, 1, 1);
+int runSim(const CliArgs& cli) {
   const Scenario sc = loadScenario(cli.positional()[0]);
   const std::string out = cli.value("--out", sc.output.dir);
   const std::string option = cli.has("--out") ? "--out" : "output.dir";
