@@ -27,7 +27,7 @@ const std::vector<Command>& commands() {
        "                      [--speed auto|FACTOR] [--video-seconds S] [--samples N] [--fxaa|--no-fxaa]",
        {{"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed", "--video-seconds",
          "--crf", "--samples"},
-        {"--no-video", "--no-figures", "--fxaa", "--no-fxaa"}},
+        {"--no-video", "--no-figures", "--fxaa", "--no-fxaa", "--wait"}},
        runRun},
       {"batch", "Monte Carlo robustness: fly many gust and model-error samples of one plan, per controller",
        "tiltwing batch SCENARIO [--samples N] [--seed S] [--out DIR] [--threads T] [--controllers open_loop,tvlqr]\n"
