@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(tiltwing VERSION 0.1.0 LANGUAGES CXX)
+project(tiltwing VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default: the planner is numerically heavy and benchmarks are meaningless otherwise.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -81,6 +81,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(eval)
 add_subdirectory(app)
+add_subdirectory(examples/c_controller)  # the example controller plugin (docs/simulator.md)
 
 if(TILTWING_BUILD_TESTS)
   enable_testing()

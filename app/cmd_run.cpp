@@ -25,6 +25,7 @@
 #include "eval/junit_report.h"
 #include "eval/plan_stage.h"
 #include "eval/sim_stage.h"
+#include "sim/plugin_controller.h"
 #include "eval/summary.h"
 #include "common/atomic_file.h"
 #include "common/cancellation.h"
@@ -408,6 +409,8 @@ int Run::guarded(Body&& body) {
                                        "--no-video --no-figures skips them)");
   } catch (const OutputError& e) {
     return fail(kExitOutputFailed, e.what());
+  } catch (const PluginError& e) {
+    return fail(kExitPluginFailed, e.what());
   } catch (const std::exception& e) {
     return fail(kExitInternal, std::string("internal error: ") + e.what());
   } catch (const Cancelled& c) {  // not a std::exception (common/cancellation.h)

@@ -11,6 +11,7 @@
 #include "planner/plan_csv.h"
 #include "planner/planner.h"
 #include "sim/aircraft_loader.h"
+#include "sim/plugin_controller.h"
 
 namespace tiltwing {
 
@@ -69,6 +70,9 @@ int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
   } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitOutputFailed;
+  } catch (const PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitPluginFailed;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kExitInternal;

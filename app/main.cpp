@@ -81,7 +81,7 @@ void usage(std::ostream& o) {
   o << "usage: tiltwing COMMAND [ARGS]\n\ncommands:\n";
   for (const auto& c : tiltwing::commands()) o << "  " << c.usage << "\n      " << c.summary << "\n";
   o << "\nexit codes: 0 ok, 1 checks failed, 2 bad input, 3 planning failed, 4 simulation failed,\n"
-       "            5 output failed, 10 internal error, 130 interrupted\n";
+       "            5 output failed, 6 controller plugin failed, 10 internal error, 130 interrupted\n";
 }
 
 }  // namespace

@@ -3,20 +3,25 @@
 //
 //   sim:        {log_hz, timestep_s, extra_time_s, blend_speed_mps, max_airspeed_mps, max_deviation_m,
 //                alpha_e_min_dynamic_pressure_pa, final_speed_window_s}
-//   controller: {type: open_loop | tvlqr, rate_hz, linearise_every,
+//   controller: {type: open_loop | tvlqr | plugin, rate_hz, linearise_every,
 //                weights: {along_m, cross_m, speed_mps, normal_speed_mps, iw_deg, iw_rate_dps,
-//                          theta_deg, theta_rate_dps, thrust_N, torque_Nm}}
+//                          theta_deg, theta_rate_dps, thrust_N, torque_Nm},
+//                library: path.so (plugin only; relative to the file's folder),
+//                settings: {key: number or string, ...} (plugin only)}
 //   wind:       a list of components, each with a `model`:
 //               - {model: constant, velocity_mps: [x, z]}
 //               - {model: one_minus_cosine, amplitude_mps, gradient_length_m, start_m, direction_deg}
 //               - {model: dryden, intensity: light | moderate | severe (or w20_mps), seed,
 //                  height_agl_m, sample_hz, min_speed_mps}
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <string>
 
+#include "common/decimal_number.h"
 #include "eval/scenario.h"
 #include "sim/controller_registry.h"
+#include "sim/plugin_controller.h"
 
 namespace tiltwing {
 
@@ -51,6 +56,43 @@ void readWeights(YamlMap m, TrackingWeights* w) {
   m.finish();
 }
 
+// a plugin's flat settings map: each value a decimal number or else a string
+void readPluginSettings(YamlMap m, std::vector<PluginSetting>* out) {
+  const std::vector<std::string> keys = m.keys();
+  if (keys.size() > kMaxPluginSettings) {
+    m.fail(nullptr, std::to_string(keys.size()) + " settings, at most " + std::to_string(kMaxPluginSettings));
+  }
+  out->clear();
+  for (const std::string& k : keys) {
+    if (k.empty()) m.fail(nullptr, "a setting's key must be a plain string");
+    if (m.isMap(k.c_str())) m.fail(k.c_str(), "expected a number or a string, not a mapping");
+    PluginSetting e;
+    e.key = k;
+    e.text = m.string(k.c_str(), "");  // refuses lists
+    double v = 0;
+    e.is_number = parseDecimal(e.text, &v) == DecimalStatus::Ok;
+    e.number = e.is_number ? v : 0;
+    out->push_back(e);
+  }
+  m.finish();
+}
+
+// `library` and `settings`: required and allowed for type plugin only
+void readPlugin(YamlMap& m, ControllerSettings* c) {
+  if (c->type.name != "plugin") {
+    if (m.has("library")) m.fail("library", "only for 'type: plugin'");
+    if (m.has("settings")) m.fail("settings", "only for 'type: plugin'");
+    return;
+  }
+  const std::string lib = m.requireString("library");
+  if (lib.empty()) m.fail("library", "must name a shared library");
+  // relative to the folder of the file it is written in, not the working folder
+  std::filesystem::path p(lib);
+  if (p.is_relative()) p = std::filesystem::absolute(std::filesystem::path(m.file()).parent_path() / p);
+  c->library = p.lexically_normal().string();
+  if (auto s = m.map("settings")) readPluginSettings(*s, &c->plugin_settings);
+}
+
 void readController(YamlMap m, ControllerSettings* c) {
   const std::string type = m.string("type", toString(c->type));
   if (!parseControllerType(type, &c->type)) {
@@ -59,6 +101,7 @@ void readController(YamlMap m, ControllerSettings* c) {
   c->rate_hz = m.number("rate_hz", c->rate_hz, 0.1, 10000);
   c->linearise_every = static_cast<int>(m.integer("linearise_every", c->linearise_every, 1, 1000));
   if (auto w = m.map("weights")) readWeights(*w, &c->weights);
+  readPlugin(m, c);
   m.finish();
 }
 

@@ -58,6 +58,12 @@ void YamlMap::fail(const char* key, const std::string& reason) const {
                       "': " + reason);
 }
 
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.IsScalar() ? kv.first.Scalar() : std::string());
+  return out;
+}
+
 bool YamlMap::has(const char* key) const {
   const YAML::Node& c = node_;
   return static_cast<bool>(c[key]);

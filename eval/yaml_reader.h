@@ -72,6 +72,9 @@ class YamlMap {
   /// Returns the included files' paths.
   std::vector<std::string> mergeIncludes(const char* key, const std::string& base_dir);
 
+  /// The map's keys, in the order written (e.g. a plugin's free-form settings).
+  std::vector<std::string> keys() const;
+
   /// Errors for every key that was never read.
   void finish() const;
 

@@ -11,6 +11,7 @@ add_library(tiltwing_sim
   open_loop_controller.cpp
   plan_consistency.cpp
   plan_reference.cpp
+  plugin_controller.cpp
   sim_log.cpp
   simulator.cpp
   tracking_controller.cpp
@@ -19,5 +20,5 @@ add_library(tiltwing_sim
   tvlqr_controller.cpp
   wind.cpp
 )
-target_include_directories(tiltwing_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tiltwing_sim PUBLIC tiltwing_planner mujoco::mujoco)
+target_include_directories(tiltwing_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(tiltwing_sim PUBLIC tiltwing_planner mujoco::mujoco ${CMAKE_DL_LIBS})

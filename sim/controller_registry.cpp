@@ -6,6 +6,7 @@ const ControllerRegistry& controllerRegistry() {
   static const ControllerRegistry registry = {
       {"open_loop", &makeOpenLoopController},
       {"tvlqr", &makeTvlqrController},
+      {"plugin", &makePluginController},
   };
   return registry;
 }

@@ -35,5 +35,6 @@ std::unique_ptr<Controller> makeController(const ControllerContext& c,
 // the built-in controllers' make functions, each defined in its own file
 std::unique_ptr<Controller> makeOpenLoopController(const ControllerContext& c);  // open_loop_controller.cpp
 std::unique_ptr<Controller> makeTvlqrController(const ControllerContext& c);     // tvlqr_controller.cpp
+std::unique_ptr<Controller> makePluginController(const ControllerContext& c);    // plugin_controller.cpp
 
 }  // namespace tiltwing

@@ -68,7 +68,7 @@ TrackingDesign::TrackingDesign(const mjModel* nominal, const AircraftParams& par
     : ref_(checkedPlan(plan)),
       s_(s),
       ix_(findAircraftIndices(nominal, "model")),
-      controller_(makeController({cs, ref_, ix_, nominal}, registry)) {
+      controller_(makeController({cs, ref_, ix_, nominal, &params}, registry)) {
   if (!controller_) {
     throw SimInputError("unknown controller '" + cs.type.name + "' (expected one of: " + controllerNames(registry) + ")");
   }
@@ -177,6 +177,8 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
   d->qvel[ix.dof_tilt] = std::isnan(s.initial_tilt_rate) ? r0.iw_rate : s.initial_tilt_rate;
 
   log.reserve(static_cast<size_t>(n_steps / steps_per_log) + 2);
+  // this flight's own controller state (a plugin's handle), released when the run returns or throws
+  const std::unique_ptr<ControllerFlight> flight = controller.startFlight();
   ControlCommand cmd;
   long ticks = 0, sat_t = 0, sat_m = 0, sat_any = 0, steps = 0;
 
@@ -185,7 +187,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
     for (long i = 0; i <= n_steps; ++i) {
       const double t = t0 + i * dt;
       if (i % steps_per_tick == 0) {
-        cmd = controller.command(t, d);
+        cmd = controller.command(t, d, flight.get());
         if (cmd.thrust < lo[0] || cmd.thrust > hi[0]) {
           cmd.thrust = std::clamp(cmd.thrust, lo[0], hi[0]);
           cmd.thrust_saturated = true;

@@ -9,9 +9,9 @@ Controller::Controller(const ControllerContext& c) : s_(c.settings), ref_(c.ref)
   controlRange(c.model, c.ix.act_tilt, &lo_[1], &hi_[1]);
 }
 
-ControlCommand Controller::command(double t, const mjData* d) const {
+ControlCommand Controller::command(double t, const mjData* d, ControllerFlight* flight) const {
   const ReferenceSample r = ref_.at(t);
-  const ControlInputs u = compute(t, d);
+  const ControlInputs u = flight ? flight->compute(t, d) : compute(t, d);
   ControlCommand c;
   c.thrust_ff = r.thrust;
   c.torque_ff = r.torque;

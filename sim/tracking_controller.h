@@ -3,10 +3,13 @@
 // tvlqr, ...) each live in their own file and are listed in sim/controller_registry.h.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <mujoco/mujoco.h>
+
+#include "planner/aircraft_params.h"
 
 #include "sim/aircraft_indices.h"
 #include "sim/plan_reference.h"
@@ -43,6 +46,14 @@ struct TrackingWeights {
   double torque_Nm = 25;          // tilt-torque correction
 };
 
+/// One entry of a plugin's `controller.settings` (include/tiltwing/controller.h).
+struct PluginSetting {
+  std::string key;
+  std::string text;        // the value as written
+  bool is_number = false;  // a decimal number: `number` holds it
+  double number = 0;
+};
+
 /// Controller settings (scenario section `controller`).
 struct ControllerSettings {
   ControllerType type;            // the registry name; tvlqr by default
@@ -52,6 +63,9 @@ struct ControllerSettings {
   int linearise_every = 5;        // linearise every this many ticks (20 Hz at 100 Hz); A, B are linear
                                   // in between: the plan changes over seconds, not ticks
   int terminal_iterations = 20000;  // Riccati iterations for the terminal cost (DARE at the plan's end)
+  std::string library;            // plugin: the shared library; a scenario's relative path is resolved
+                                  // against its folder when read; empty for the built-in controllers
+  std::vector<PluginSetting> plugin_settings;  // plugin: its own settings, in the YAML's order
 };
 
 /// One control command, after saturation at the actuator limits.
@@ -67,11 +81,22 @@ struct ControllerContext {
   const PlanReference& ref;   // outlives the controller
   const AircraftIndices& ix;
   const mjModel* model;       // the nominal model: actuator limits; not kept
+  const AircraftParams* params = nullptr;  // the nominal aircraft (mass, limits); not kept
 };
 
 /// The inputs a controller asks for, before saturation.
 struct ControlInputs {
   double thrust = 0, torque = 0;  // T [N], M [N m]
+};
+
+/// The state one simulation keeps of a controller that has any (a plugin's handle): made when the
+/// flight starts, used by that flight's thread only, destroyed when it ends. The Controller itself is
+/// shared read-only by all the flights of a batch.
+class ControllerFlight {
+ public:
+  virtual ~ControllerFlight() = default;
+  /// The inputs at time t for the state in d.
+  virtual ControlInputs compute(double t, const mjData* d) = 0;
 };
 
 /// The interface of a tracking controller: designed once on the plan, then asked for (T, M) at its
@@ -89,8 +114,12 @@ class Controller {
   /// The inputs at time t for the state in d (qpos, qvel).
   virtual ControlInputs compute(double t, const mjData* d) const = 0;
 
-  /// compute() with the plan's feedforward recorded and the actuator limits applied.
-  ControlCommand command(double t, const mjData* d) const;
+  /// A flight's own state, for controllers that keep one; nullptr (the default): compute() serves.
+  virtual std::unique_ptr<ControllerFlight> startFlight() const { return nullptr; }
+
+  /// compute() (or flight->compute() if given) with the plan's feedforward recorded and the actuator
+  /// limits applied.
+  ControlCommand command(double t, const mjData* d, ControllerFlight* flight = nullptr) const;
   double period() const { return 1.0 / s_.rate_hz; }
   const ControllerSettings& settings() const { return s_; }
   const PlanReference& reference() const { return ref_; }

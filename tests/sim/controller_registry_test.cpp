@@ -33,7 +33,7 @@ std::unique_ptr<Controller> makeConstantTorque(const ControllerContext& c) {
 }
 
 TEST(ControllerRegistry, ListsTheBuiltInControllersByName) {
-  EXPECT_EQ(controllerNames(), "open_loop, tvlqr");
+  EXPECT_EQ(controllerNames(), "open_loop, tvlqr, plugin");
   ControllerType t;
   EXPECT_EQ(toString(t), std::string("tvlqr"));  // the default
   ASSERT_TRUE(parseControllerType("open_loop", &t));
@@ -47,7 +47,7 @@ TEST(ControllerRegistry, AThirdControllerIsOneMakeFunctionAndOneEntry) {
   const AircraftParams params = readAircraftParams(model.get(), kModel);
   ControllerRegistry registry = controllerRegistry();
   registry.push_back({"constant_torque", &makeConstantTorque});
-  EXPECT_EQ(controllerNames(registry), "open_loop, tvlqr, constant_torque");
+  EXPECT_EQ(controllerNames(registry), "open_loop, tvlqr, plugin, constant_torque");
 
   const Plan plan = ref::trimPlan(20, 1, 0.1);
   SimSettings s;
