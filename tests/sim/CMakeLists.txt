@@ -49,3 +49,10 @@ target_compile_definitions(plugin_tests PRIVATE ${TILTWING_TEST_DEFS} ${TILTWING
 add_dependencies(plugin_tests tiltwing tiltwing_pd_controller test_plugin_wrong_abi test_plugin_nan_output
   test_plugin_fail_create)
 gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# the example plugin on forward_ci's plan, through the binary (plans first: several seconds)
+add_executable(plugin_cli_tests plugin_forward_ci_test.cpp)
+target_link_libraries(plugin_cli_tests PRIVATE tiltwing_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(plugin_cli_tests PRIVATE ${TILTWING_TEST_DEFS} ${TILTWING_PLUGIN_DEFS})
+add_dependencies(plugin_cli_tests tiltwing tiltwing_pd_controller)
+gtest_discover_tests(plugin_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
