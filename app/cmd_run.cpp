@@ -559,6 +559,10 @@ int runRun(const CliArgs& cli) {
       throw UsageError("unknown controller '" + name + "' (expected one of: " + controllerNames() + ")");
     }
   }
+  // a plugin is a library the scenario names; the option alone cannot give one
+  if (controller.type.name == "plugin" && controller.library.empty()) {
+    throw UsageError("--controller plugin needs a library: give the scenario 'controller: {type: plugin, library: ...}'");
+  }
   const std::string out = cli.value("--out", sc.output.dir);
   const std::string junit = cli.value("--junit");
   // every output checked before any work: usable, and none an input or another output

@@ -56,6 +56,10 @@ int runSim(const CliArgs& cli) {
       throw UsageError("unknown controller '" + name + "' (expected one of: " + controllerNames() + ")");
     }
   }
+  // a plugin is a library the scenario names; the option alone cannot give one
+  if (controller.type.name == "plugin" && controller.library.empty()) {
+    throw UsageError("--controller plugin needs a library: give the scenario 'controller: {type: plugin, library: ...}'");
+  }
   // sim.csv and summary.json are written; the earlier run's video and figures, which show another
   // flight, are removed
   std::vector<NamedPath> inputs = scenarioInputs(sc.file, sc.includes, sc.aircraft);

@@ -245,6 +245,14 @@ TEST_F(PluginCli, FailuresExitSixWithNoOutput) {
   }
 }
 
+TEST_F(PluginCli, ControllerOptionPluginNeedsTheScenariosLibrary) {
+  const CliResult r = tiltwing("sim '" + scenario("") + "' --plan '" + dir_ + "/plan.csv' --out '" + dir_ +
+                               "/out' --controller plugin");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(has(r.err, "--controller plugin needs a library")) << r.err;
+  EXPECT_TRUE(outEmpty());
+}
+
 TEST_F(PluginCli, ScenarioKeysAreStrict) {
   for (const std::string& bad : {
            std::string("controller:\n  type: plugin\n"),                                        // no library
