@@ -1,9 +1,11 @@
 // Planner scaling: Algorithm 1 on paper_forward.yaml's settings for N = 250 ... 8000 uniform steps (plus
 // graded points). Prints, per N, the mesh size and the wall time of P1, the DC table, each P2 iteration
 // and the whole run, and the ratio of each to N = 1000, in one process so the ratios share the machine's
-// load. Usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R]
+// load. First P1 alone, IPOPT against the structured interior point on the same graded meshes.
+// Usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R] [--p1-only]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "eval/scenario.h"
 #include "planner/block_tridiagonal.h"
 #include "planner/planner.h"
+#include "planner/planner_steps.h"
 #include "sim/aircraft_loader.h"
 
 namespace {
@@ -92,6 +95,54 @@ void kktMicroBenchmark() {
   }
 }
 
+// P1 on Algorithm 1's graded mesh from N uniform steps (the scenario's own w_t and tol), by IPOPT and by the
+// structured interior point, best of `repeat` each, with the ratio and the agreement of the optima
+void p1Comparison(const tiltwing::Scenario& sc, const tiltwing::AircraftParams& params, const tiltwing::Path& path,
+                  const std::vector<long>& sizes, int repeat) {
+  using namespace tiltwing;
+  std::printf("\nP1 alone, IPOPT against the structured interior point (same mesh, same tol %g, best of %d):\n",
+              sc.planner.p1.tol, repeat);
+  std::printf("%6s %7s %10s %5s %10s %5s %8s %10s %10s\n", "N", "points", "IPOPT [s]", "its", "struct [s]", "its",
+              "ratio", "d obj", "max dV/V");
+  for (long n : sizes) {
+    PlannerSettings s = sc.planner;
+    s.mesh.steps = n;
+    s.mesh.step_m = 0;
+    const PlannerContext c{params, sc.boundary, s, {}};
+    PlanResult res;
+    const long steps = checkPlannerInputs(c, path);
+    const auto dc = buildDcSplit(c, &res);
+    MeshedP1 m;
+    if (!dc || !solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) {
+      std::printf("%6ld  P1 failed: %s\n", n, res.diagnosis.c_str());
+      continue;
+    }
+    const Reference ref{m.ps.gamma, m.ps.gamma_rate};
+    SpeedProfileResult out[2];
+    double best[2] = {1e300, 1e300};
+    for (int rep = 0; rep < repeat; ++rep) {
+      for (int solver = 0; solver < 2; ++solver) {
+        PlannerSettings ss = s;
+        ss.p1.solver = solver == 0 ? SpeedProfileSettings::Solver::Ipopt : SpeedProfileSettings::Solver::Structured;
+        const auto t0 = std::chrono::steady_clock::now();
+        out[solver] = solveP1({params, sc.boundary, ss, {}}, m.ps, ref);
+        best[solver] = std::min(best[solver], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    }
+    double dv = 0;
+    for (size_t k = 0; k < out[0].energy.size() && k < out[1].energy.size(); ++k) {
+      const double va = std::sqrt(out[0].energy[k]), vb = std::sqrt(out[1].energy[k]);
+      dv = std::max(dv, std::fabs(vb - va) / va);
+    }
+    const double dobj = std::fabs(out[1].objective - out[0].objective) / std::fabs(out[0].objective);
+    std::printf("%6ld %7zu %10.4f %5d %10.4f %5d %8.2f %10.2e %10.2e %s/%s\n", n, m.ps.delta.size(), best[0],
+                out[0].iterations, best[1], out[1].iterations, best[1] > 0 ? best[0] / best[1] : 0.0, dobj, dv,
+                toString(out[0].status), toString(out[1].status));
+    std::fflush(stdout);
+  }
+  std::printf("(ratio = IPOPT time / structured time)\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,6 +150,7 @@ int main(int argc, char** argv) {
   std::string file = std::string(TILTWING_SOURCE_DIR) + "/scenarios/paper_forward.yaml";
   std::vector<long> sizes = {250, 500, 1000, 2000, 4000, 8000};
   int repeat = 1;
+  bool p1_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--sizes" && i + 1 < argc) {
@@ -107,8 +159,10 @@ int main(int argc, char** argv) {
       for (std::string tok; std::getline(ss, tok, ',');) sizes.push_back(std::stol(tok));
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--p1-only") {
+      p1_only = true;
     } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R]\n");
+      std::fprintf(stderr, "usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R] [--p1-only]\n");
       return 2;
     } else {
       file = a;
@@ -118,6 +172,8 @@ int main(int argc, char** argv) {
   const AircraftParams params = loadAircraftParams(sc.aircraft);
   const Path path(sc.path);
   std::printf("planner_bench: %s, %d repeat(s) per size (best of), wall times in seconds\n", sc.name.c_str(), repeat);
+  p1Comparison(sc, params, path, sizes, std::max(repeat, 3));
+  if (p1_only) return 0;
   kktMicroBenchmark();
   std::vector<Row> rows, rows_ipopt;
   for (long n : sizes) {

@@ -86,11 +86,12 @@ void readP1(YamlMap m, SpeedProfileSettings* s, LoopSettings* loop) {
   s->v_min = m.number("V_min_mps", s->v_min, 1e-3, 1e3);
   s->time_weight = m.number("time_weight", s->time_weight, 0, 1e6);
   s->drag_device = m.number("drag_device", s->drag_device, 0, 1e6);
-  const std::string solver = m.string("solver", "auto", {"auto", "clp", "glpk", "ipopt", "cutting_plane"});
+  const std::string solver = m.string("solver", "auto", {"auto", "clp", "glpk", "ipopt", "cutting_plane", "structured"});
   s->solver = solver == "clp"     ? SpeedProfileSettings::Solver::Clp
               : solver == "glpk"  ? SpeedProfileSettings::Solver::Glpk
               : solver == "ipopt" ? SpeedProfileSettings::Solver::Ipopt
               : solver == "cutting_plane" ? SpeedProfileSettings::Solver::CuttingPlane
+              : solver == "structured" ? SpeedProfileSettings::Solver::Structured
                                           : SpeedProfileSettings::Solver::Auto;
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 1000000));
   s->tol = m.number("tol", s->tol, 1e-14, 1e-2);

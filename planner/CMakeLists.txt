@@ -16,6 +16,7 @@ add_library(tiltwing_planner
   refine_step.cpp
   speed_profile.cpp
   speed_profile_cuts.cpp
+  speed_profile_ipm.cpp
   speed_profile_lp.cpp
   speed_profile_nlp.cpp
   structured_ipm.cpp

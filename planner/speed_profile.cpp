@@ -1,6 +1,6 @@
 // P1-dagger: input checks, preprocessing, the exact reachability diagnosis and the backend dispatch.
 // The backends live in speed_profile_lp.cpp (CLP, GLPK), speed_profile_cuts.cpp (Kelley cutting
-// planes) and speed_profile_nlp.cpp (IPOPT).
+// planes), speed_profile_nlp.cpp (IPOPT) and speed_profile_ipm.cpp (the structured interior point).
 #include "planner/speed_profile.h"
 
 #include <algorithm>
@@ -367,6 +367,7 @@ const char* solverName(SpeedProfileSettings::Solver s) {
     case SpeedProfileSettings::Solver::Glpk: return "glpk";
     case SpeedProfileSettings::Solver::Ipopt: return "ipopt";
     case SpeedProfileSettings::Solver::CuttingPlane: return "cutting_plane";
+    case SpeedProfileSettings::Solver::Structured: return "structured";
     case SpeedProfileSettings::Solver::Auto: break;
   }
   return "auto";
@@ -387,7 +388,7 @@ SpeedProfileResult solveSpeedProfile(const AircraftParams& p, const SpeedProfile
   if ((which == Solver::Clp || which == Solver::Glpk) && settings.time_weight > 0) {
     r.status = SolveStatus::NumericalError;
     r.message = r.solver + " solves only the LP (time_weight = 0); time_weight = " + std::to_string(settings.time_weight) +
-                " needs solver ipopt, cutting_plane or auto";
+                " needs solver ipopt, structured, cutting_plane or auto";
     return r;
   }
   const std::string phys = p1::physicalError(p, prob, settings);
@@ -397,9 +398,10 @@ SpeedProfileResult solveSpeedProfile(const AircraftParams& p, const SpeedProfile
     return r;
   }
   const p1::Data data = p1::buildData(p, prob, settings);
-  if (which == Solver::Ipopt) {
-    // an interior-point method cannot prove infeasibility: on the backward level case (N = 1000) its
-    // restoration phase wandered for all 3000 iterations (49 s). The O(N) reachability test is exact.
+  if (which == Solver::Ipopt || which == Solver::Structured) {
+    // an interior-point method cannot prove infeasibility: on the backward level case (N = 1000) IPOPT's
+    // restoration phase wandered for all 3000 iterations (49 s). The O(N) reachability test is exact, and
+    // running it for both interior points gives them the same diagnosis.
     const std::string why = p1::reachabilityDiagnosis(data);
     if (!why.empty()) {
       r.status = SolveStatus::Infeasible;
@@ -412,6 +414,7 @@ SpeedProfileResult solveSpeedProfile(const AircraftParams& p, const SpeedProfile
     case Solver::Glpk: p1::solveGlpk(data, settings, &r); break;
     case Solver::Ipopt: p1::solveIpopt(data, settings, &r); break;
     case Solver::CuttingPlane: p1::solveCuttingPlane(data, settings, &r); break;
+    case Solver::Structured: p1::solveStructured(data, settings, &r); break;
     case Solver::Auto: break;  // resolved above
   }
   if (!usable(r.status)) {

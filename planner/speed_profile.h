@@ -1,5 +1,6 @@
 // Problem P1-dagger: the speed profile along the prescribed path (paper, Sec. III-B/C).
-// With time weight w_t = 0 it is an LP (CLP or GLPK); with w_t > 0 a convex NLP (IPOPT).
+// With time weight w_t = 0 it is an LP (CLP or GLPK); with w_t > 0 a convex NLP (IPOPT, or the structured
+// interior point of structured_ipm.h, which factorises the banded KKT system stage by stage).
 #pragma once
 
 #include <string>
@@ -15,10 +16,10 @@ struct SpeedProfileSettings {
   double v_min = 0.5;           // E_k >= V_min^2 (docs/paper-notes.md: without it E reaches 0 and t is infinite) [m/s]
   double time_weight = 0.05;    // w_t: adds w_t * sum delta_k / sqrt(E_k) to the cost [1/s]
   double drag_device = 0.0;     // d: high-drag device, added to c(gamma*') [N/(m/s)^2]
-  enum class Solver { Auto, Clp, Glpk, Ipopt, CuttingPlane };
+  enum class Solver { Auto, Clp, Glpk, Ipopt, CuttingPlane, Structured };
   Solver solver = Solver::Auto; // Auto: CLP for w_t = 0, IPOPT otherwise
-  int max_iter = 3000;          // IPOPT iteration limit
-  double tol = 1e-9;            // IPOPT tolerance
+  int max_iter = 3000;          // iteration limit of IPOPT and of the structured interior point
+  double tol = 1e-9;            // tolerance of IPOPT and of the structured interior point
   double start_jerk = 0;        // tilt-aware start (beyond the paper; 0 = off, the paper): the acceleration limit at s
                                 // is what a constant-jerk ramp a_0 + j t from the initial trim acceleration a_0 has
                                 // reached there (planner.cpp); P1 rides it while it binds [m/s^3]

@@ -64,6 +64,7 @@ void solveClp(const Data& data, const SpeedProfileSettings& s, SpeedProfileResul
 void solveGlpk(const Data& data, const SpeedProfileSettings& s, SpeedProfileResult* r);
 void solveIpopt(const Data& data, const SpeedProfileSettings& s, SpeedProfileResult* r);
 void solveCuttingPlane(const Data& data, const SpeedProfileSettings& s, SpeedProfileResult* r);
+void solveStructured(const Data& data, const SpeedProfileSettings& s, SpeedProfileResult* r);
 
 /// Column-major sparse form of the 2N rows above, shared by CLP and GLPK.
 struct LpMatrix {

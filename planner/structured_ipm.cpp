@@ -654,5 +654,6 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
 
 template class StructuredIpm<6, 2>;
 template class StructuredIpm<2, 2>;
+template class StructuredIpm<2, 1>;  // P1: (tau_k, E_k) and the dynamics row per stage
 
 }  // namespace tiltwing

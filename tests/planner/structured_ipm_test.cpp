@@ -1,6 +1,6 @@
 // The structured interior-point method: its block-tridiagonal factorisation against a dense solve, and
 // P2-double-dagger against IPOPT (the independent solver) on hundreds of generated problems, feasible and
-// infeasible.
+// infeasible; and P1-dagger (the speed profile) against IPOPT on every shipped scenario.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +17,8 @@
 #include "eval/scenario.h"
 #include "planner/block_tridiagonal.h"
 #include "planner/planner_steps.h"
+#include "planner/speed_profile.h"
+#include "planner/speed_profile_internal.h"
 #include "planner/tube_program.h"
 #include "sim/aircraft_loader.h"
 
@@ -283,6 +285,92 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
   // forward and backward, paper and practical: at least four distinct programs, two solves each
   std::printf("%d P2 solves compared\n", compared);
   EXPECT_GE(compared, 8);
+}
+
+// P1 of every shipped scenario (its own w_t, on the graded mesh Algorithm 1 builds from 200 uniform steps)
+// by the structured solver against IPOPT converged more tightly: the optimum and the speed profile
+TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
+  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 8u);
+  double worst_obj = 0, worst_v = 0;
+  int compared = 0, its_a = 0, its_b = 0;
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    const Scenario sc = loadScenario(file);
+    const AircraftParams p = loadAircraftParams(sc.aircraft);
+    const Path path(sc.path);
+    PlannerSettings s = sc.planner;
+    s.mesh.steps = 200;
+    s.mesh.step_m = 0;
+    const PlannerContext c{p, sc.boundary, s, {}};
+    PlanResult res;
+    const long steps = checkPlannerInputs(c, path);
+    const auto dc = buildDcSplit(c, &res);
+    MeshedP1 m;
+    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
+    PlannerSettings sa = s, sb = s;
+    sa.p1.solver = SpeedProfileSettings::Solver::Ipopt;
+    sa.p1.tol = 1e-12;  // the reference, converged more tightly than the comparison
+    sb.p1.solver = SpeedProfileSettings::Solver::Structured;
+    sb.p1.tol = 1e-10;
+    const Reference ref{m.ps.gamma, m.ps.gamma_rate};
+    const SpeedProfileResult a = solveP1({p, sc.boundary, sa, {}}, m.ps, ref);
+    const SpeedProfileResult b = solveP1({p, sc.boundary, sb, {}}, m.ps, ref);
+    ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
+    ASSERT_EQ(b.status, SolveStatus::Solved) << b.message;
+    EXPECT_EQ(b.solver, "structured");
+    ASSERT_EQ(a.energy.size(), b.energy.size());
+    ++compared;
+    its_a += a.iterations;
+    its_b += b.iterations;
+    const double dobj = std::fabs(b.objective - a.objective) / std::fabs(a.objective);
+    worst_obj = std::max(worst_obj, dobj);
+    EXPECT_LE(dobj, 1e-6) << "objective " << b.objective << " vs IPOPT " << a.objective;
+    for (size_t k = 0; k < a.energy.size(); ++k) {
+      const double va = std::sqrt(a.energy[k]), vb = std::sqrt(b.energy[k]);
+      const double dv = std::fabs(vb - va) / va;
+      worst_v = std::max(worst_v, dv);
+      ASSERT_LE(dv, 1e-6) << "V_k at k = " << k << ": " << vb << " vs IPOPT " << va;
+    }
+  }
+  std::printf("%d P1 programs: worst relative difference to IPOPT %.2e (objective), %.2e (V_k); %d IPOPT, %d "
+              "structured iterations\n", compared, worst_obj, worst_v, its_a, its_b);
+  EXPECT_EQ(compared, static_cast<int>(files.size()));
+}
+
+// a short level path on which 40 m/s cannot be reached from hover under a_hi: both solvers say infeasible,
+// through solveSpeedProfile (its checks) and, for the structured solver, from its own iterations
+TEST(StructuredIpm, P1InfeasibleIsReportedByBothSolvers) {
+  const AircraftParams p;
+  SpeedProfileProblem prob;
+  const int n = 40;
+  prob.delta.assign(n, 2.0);  // 80 m; 0.5 -> 40 m/s at a_hi = 2.94 m/s^2 needs 272 m
+  prob.gamma.assign(n, 0.0);
+  prob.gamma_rate.assign(n, 0.0);
+  prob.e0 = 0.25;
+  prob.ef = 1600;
+  for (auto solver : {SpeedProfileSettings::Solver::Ipopt, SpeedProfileSettings::Solver::Structured}) {
+    SpeedProfileSettings s;
+    s.solver = solver;
+    const SpeedProfileResult r = solveSpeedProfile(p, prob, s);
+    EXPECT_EQ(r.status, SolveStatus::Infeasible) << r.solver << ": " << r.message;
+  }
+  // the backends alone, without the exact checks in front of them
+  SpeedProfileSettings s;
+  const p1::Data data = p1::buildData(p, prob, s);
+  ASSERT_FALSE(p1::reachabilityDiagnosis(data).empty());
+  SpeedProfileResult a, b;
+  p1::solveIpopt(data, s, &a);
+  p1::solveStructured(data, s, &b);
+  EXPECT_EQ(a.status, SolveStatus::Infeasible) << a.message;
+  EXPECT_EQ(b.status, SolveStatus::Infeasible) << b.message;
+  std::printf("infeasible P1: IPOPT %d iterations (%s), structured %d (%s)\n", a.iterations, a.message.c_str(),
+              b.iterations, b.message.c_str());
 }
 
 }  // namespace
