@@ -343,6 +343,53 @@ TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
   EXPECT_EQ(compared, static_cast<int>(files.size()));
 }
 
+// on the shipped scenarios the acceleration and thrust limits pin most of P1's profile (a break that
+// triples w_t inside the structured solver went unseen there); here, on paths long enough for the cost to
+// choose a cruise speed (level and hilly, 0.5 -> 40 m/s over 500-1200 m; w_t = 0.005 cruises near 21 m/s,
+// 0.02 near 33 m/s, 0.05 wants more than V_bar), it is the objective that decides
+TEST(StructuredIpm, P1MatchesIpoptWhereTheCostShapesTheProfile) {
+  const AircraftParams p;
+  double worst_obj = 0, worst_v = 0;
+  for (double length : {500.0, 1200.0}) {
+    for (double hill : {0.0, 0.08}) {
+      for (double wt : {0.005, 0.02, 0.05}) {
+        SCOPED_TRACE("length " + std::to_string(length) + " hill " + std::to_string(hill) + " w_t " + std::to_string(wt));
+        const int n = 200;
+        SpeedProfileProblem prob;
+        prob.delta.assign(n, length / n);
+        for (int k = 0; k < n; ++k) {
+          const double w = 2 * M_PI / length, s = (k + 0.5) * length / n;
+          prob.gamma.push_back(hill * std::sin(w * s));
+          prob.gamma_rate.push_back(hill * w * std::cos(w * s));
+        }
+        prob.e0 = 0.25;
+        prob.ef = 1600;
+        SpeedProfileSettings sa, sb;
+        sa.time_weight = sb.time_weight = wt;
+        sa.solver = SpeedProfileSettings::Solver::Ipopt;
+        sa.tol = 1e-12;
+        sb.solver = SpeedProfileSettings::Solver::Structured;
+        sb.tol = 1e-10;
+        const SpeedProfileResult a = solveSpeedProfile(p, prob, sa);
+        const SpeedProfileResult b = solveSpeedProfile(p, prob, sb);
+        ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
+        ASSERT_EQ(b.status, SolveStatus::Solved) << b.message;
+        const double dobj = std::fabs(b.objective - a.objective) / std::fabs(a.objective);
+        worst_obj = std::max(worst_obj, dobj);
+        EXPECT_LE(dobj, 1e-6) << "objective " << b.objective << " vs IPOPT " << a.objective;
+        for (int k = 0; k <= n; ++k) {
+          const double va = std::sqrt(a.energy[k]), vb = std::sqrt(b.energy[k]);
+          const double dv = std::fabs(vb - va) / va;
+          worst_v = std::max(worst_v, dv);
+          ASSERT_LE(dv, 1e-6) << "V_k at k = " << k << ": " << vb << " vs IPOPT " << va;
+        }
+      }
+    }
+  }
+  std::printf("12 generated P1 programs: worst relative difference to IPOPT %.2e (objective), %.2e (V_k)\n", worst_obj,
+              worst_v);
+}
+
 // a short level path on which 40 m/s cannot be reached from hover under a_hi: both solvers say infeasible,
 // through solveSpeedProfile (its checks) and, for the structured solver, from its own iterations
 TEST(StructuredIpm, P1InfeasibleIsReportedByBothSolvers) {
