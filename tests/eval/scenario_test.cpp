@@ -51,6 +51,15 @@ TEST(Scenario, OutOfRangeIsReported) {
   EXPECT_NE(e.find("outside"), std::string::npos) << e;
 }
 
+TEST(Scenario, P1SolverAcceptsStructuredAndListsTheValues) {
+  const Scenario sc = parseScenario(base("", "p1:\n  solver: structured\n"), kDir + "inline.yaml");
+  EXPECT_EQ(sc.planner.p1.solver, SpeedProfileSettings::Solver::Structured);
+  const std::string e = errorOf(base("", "p1:\n  solver: mumps\n"));
+  EXPECT_NE(e.find("p1.solver"), std::string::npos) << e;
+  for (const char* v : {"auto", "clp", "glpk", "ipopt", "cutting_plane", "structured"})
+    EXPECT_NE(e.find(v), std::string::npos) << v << " missing from: " << e;
+}
+
 TEST(Scenario, MissingModelIsReported) {
   std::string t = base();
   t.replace(t.find("../models/vahana.xml"), 20, "../models/none.xml");
