@@ -41,7 +41,7 @@ p1:
   drag_device: 0           # not needed on a climbing path (docs/paper-notes.md); d = 5 only lengthens the transition
   fix_initial_trim: false  # no level trim exists at 40 m/s with alpha_0 = 0 (b0 alone lifts 3.8 kN);
                            # at that speed a mismatch turns gamma by ~1e-3 rad per step, no stiffness
-  solver: auto
+  solver: structured       # the structured interior point; ipopt gives the same optimum (docs/planner.md)
 
 dc:
   degree: 12

@@ -34,7 +34,7 @@ p1:
   fix_initial_trim: true   # tau_0, tau_1 trim alpha_0 = 75 deg (docs/paper-notes.md, "Initial trim")
   start_jerk_mps3: 0       # tilt-aware start of Algorithm 1's P1 (beyond the paper; 0 = off): the refinement
                            # does not need it
-  solver: auto             # IPOPT for w_t > 0, CLP for w_t = 0
+  solver: structured       # the structured interior point; ipopt gives the same optimum (docs/planner.md)
 
 dc:
   degree: 12               # 2n (the paper's 26 inflates curvature; docs/paper-notes.md)
