@@ -33,7 +33,7 @@ if(TILTWING_SANITIZE OR TILTWING_BUILD_FUZZ)
 endif()
 if(TILTWING_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TILTWING_BUILD_FUZZ needs clang++ for libFuzzer: cmake --preset fuzz")
+    message(FATAL_ERROR "TILTWING_BUILD_FUZZ needs clang++ for libFuzzer: cmake --preset asan")
   endif()
   # coverage feedback for the fuzzers from all of tiltwing's code; the fuzz targets link -fsanitize=fuzzer
   add_compile_options(-fsanitize=fuzzer-no-link)

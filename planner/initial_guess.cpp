@@ -13,8 +13,6 @@ namespace tiltwing {
 
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
-
 struct TrimData {
   const std::function<double(int, double)>* f;
   int k;

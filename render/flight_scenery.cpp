@@ -8,8 +8,6 @@ namespace tiltwing {
 
 namespace {
 
-constexpr double kRadToDeg = 180 / M_PI;
-
 void setColor(mjvGeom* g, const float rgba[4], float emission) {
   for (int i = 0; i < 4; ++i) g->rgba[i] = rgba[i];
   g->emission = emission;

@@ -42,8 +42,7 @@ double thrustMax(const mjModel* m) {
 
 FrameComposer::FrameComposer(const GlContext& gl, const mjModel* model, const Plan& plan, const FlightLog& log,
                              const VideoSettings& settings)
-    : plan_(plan),
-      log_(log),
+    : log_(log),
       s_(settings),
       renderer_(gl, model, sceneOptions(settings, plan, log)),
       scenery_(plan, log, settings.scenery),

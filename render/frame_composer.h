@@ -43,7 +43,6 @@ class FrameComposer {
 
  private:
   void drawOverlay(const FlightSample& s);
-  const Plan& plan_;
   const FlightLog& log_;
   VideoSettings s_;
   SceneRenderer renderer_;

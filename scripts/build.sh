@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# Installs the Debian dependencies, then configures and builds tiltwing (Release) in build/.
+# Installs the Debian dependencies, then configures and builds tiltwing (Release, Ninja) in build/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# a build/ configured earlier with another generator cannot be reused by this one: start it afresh
+if [ -f build/CMakeCache.txt ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' build/CMakeCache.txt; then
+  rm -rf build/CMakeCache.txt build/CMakeFiles
+fi
+cmake --preset release >/dev/null
 cmake --build build -j"$(nproc)"

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
-# libFuzzer job: builds the three fuzz targets (CMakePresets.json "fuzz": clang 14, ASan + UBSan),
+# libFuzzer job: builds the three fuzz targets in build-asan (CMakePresets.json "asan": clang 14,
+# ASan + UBSan + libFuzzer coverage; after scripts/sanitize.sh they are already built),
 # seeds their corpora from scenarios/*.yaml and tests/fuzz/corpus/ (plus a fresh plan.csv when
 # build/bin/tiltwing exists), and runs each for FUZZ_SECONDS (default 40: CI's budget). Prints the executions
 # per target; fails if a target found a crash, a leak or a hang, leaving the input under
-# build-fuzz/run/ to be added to tests/fuzz/regressions/.
+# build-asan/fuzz-run/ to be added to tests/fuzz/regressions/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-40}"
 bash scripts/install-deps.sh
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j"$(nproc)" >build-fuzz/build.log 2>&1 || { tail -40 build-fuzz/build.log; exit 1; }
+if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' build-asan/CMakeCache.txt; then
+  rm -rf build-asan  # configured by an older preset (another generator or compiler)
+fi
+cmake --preset asan >/dev/null
+cmake --build --preset fuzz -j"$(nproc)" >build-asan/fuzz-build.log 2>&1 || { tail -40 build-asan/fuzz-build.log; exit 1; }
 
-work=build-fuzz/run
+work=build-asan/fuzz-run
 rm -rf "$work"
 targets="scenario plan_csv cli"
 mkdir -p "$work/artifacts"
@@ -33,7 +37,7 @@ status=0
 for target in $targets; do
   log="$work/fuzz_$target.log"
   # -timeout: an input slower than 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug too
-  if ! "build-fuzz/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "build-asan/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -dict="tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts/$target-" \
       "$work/corpus_$target" >"$log" 2>&1; then
     status=1

@@ -3,7 +3,7 @@
 set -euo pipefail
 
 PKGS=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   libeigen3-dev
   libmujoco-dev libqhull-dev
   libosmesa6-dev libgl-dev libpng-dev

@@ -1,6 +1,6 @@
 # The fuzzed input readers and the command-line parser (fuzz_inputs.cpp), shared by two users:
 # - the normal suite replays every saved crash and hang under regressions/ (fuzz_regression_test);
-# - with TILTWING_BUILD_FUZZ (clang, cmake --preset fuzz), the libFuzzer targets fuzz_scenario and
+# - with TILTWING_BUILD_FUZZ (clang, cmake --preset asan), the libFuzzer targets fuzz_scenario and
 #   fuzz_plan_csv and fuzz_cli; scripts/fuzz.sh runs them for a bounded time from the seeds in corpus/.
 add_library(tiltwing_fuzz_inputs STATIC fuzz_inputs.cpp)
 target_link_libraries(tiltwing_fuzz_inputs PUBLIC tiltwing_app)
