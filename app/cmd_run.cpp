@@ -23,6 +23,7 @@
 #include "app/exit_codes.h"
 #include "app/output_paths.h"
 #include "eval/junit_report.h"
+#include "eval/run_report.h"
 #include "eval/plan_stage.h"
 #include "eval/sim_stage.h"
 #include "sim/plugin_controller.h"
@@ -168,6 +169,7 @@ class Run {
   void writeJunitIfAsked();
   void renderVideoStage(const mjModel* model, const Plan& plan, const FlightLog& log);
   void figuresStage(const PlanResult& plan, const FlightLog& log);
+  void reportStage(const Plan& plan, const FlightLog& log);
 
   const Scenario& sc_;
   std::string out_, junit_;
@@ -255,8 +257,9 @@ void Run::beginStage(const char* name, bool persist) {
   stage_ = name;
   stage_start_ = Clock::now();
   // a stop requested during a stage that does not poll (the figures) is honoured here; but once
-  // every file is complete, only the summary is left, and the run finishes it and succeeds
-  if (stage_ != "summary") throwIfCancelled(name);
+  // every file of the flight is complete, only the report page (made from them in milliseconds) and
+  // the summary are left, and the run finishes them and succeeds
+  if (stage_ != "summary" && stage_ != "report") throwIfCancelled(name);
   if (!persist) return;
   // on disk between stages, so that even a crash (or kill -9) leaves a summary saying how far it got
   nlohmann::json s = summary_;
@@ -390,6 +393,19 @@ void Run::figuresStage(const PlanResult& r, const FlightLog& log) {
   endStage(std::to_string(written.size()) + " PNG figures -> " + dir + "/");
 }
 
+void Run::reportStage(const Plan& plan, const FlightLog& log) {
+  beginStage("report", true);
+  RunReportInput in;
+  in.summary = &summary_;
+  in.plan = &plan;
+  in.log = &log;
+  if (render_.video) in.video_file = staged("transition.mp4");
+  in.video_name = file("transition.mp4");
+  writeRunReport(staged("report.html"), in);
+  artifacts_["report"] = file("report.html");
+  endStage(std::string("self-contained page") + (render_.video ? " with the video" : "") + " -> " + file("report.html"));
+}
+
 template <class Body>
 int Run::guarded(Body&& body) {
   try {
@@ -507,6 +523,8 @@ int Run::execute(bool wait) {
     code = guarded([&] { figuresStage(plan, log); });
     if (code >= 0) return code;
   }
+  code = guarded([&] { reportStage(plan.plan, log); });
+  if (code >= 0) return code;
 
   // ---- summary: junit first, so that summary.json lists it; summary.json last ----
   const bool failed_check =

@@ -99,6 +99,7 @@ const std::vector<std::string>& runFolderFiles() {
                                                  "figures/fig5_tube.png",
                                                  "figures/fig6_objective.png",
                                                  "figures/sim_vs_plan.png",
+                                                 "report.html",
                                                  "summary.json"};
   return files;
 }

@@ -13,6 +13,7 @@ add_library(tiltwing_eval
   derivative_free.cpp
   junit_report.cpp
   plan_stage.cpp
+  run_report.cpp
   scenario.cpp
   scenario_batch.cpp
   scenario_render.cpp
@@ -25,3 +26,6 @@ target_include_directories(tiltwing_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_eval PUBLIC tiltwing_planner tiltwing_sim tiltwing_render yaml-cpp
   nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE ${TILTWING_NLOPT})
+
+# the report page names the version it was made by
+set_source_files_properties(run_report.cpp PROPERTIES COMPILE_DEFINITIONS TILTWING_VERSION="${PROJECT_VERSION}")

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <thread>
@@ -30,6 +31,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 }
 
+#include "eval/run_report.h"
 #include "planner/plan_csv.h"
 #include "sim/sim_log.h"
 #include "tests/support/cli_harness.h"
@@ -139,6 +141,7 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
   const std::set<std::string> expected = {"plan.csv",
                                           "sim.csv",
                                           "transition.mp4",
+                                          "report.html",
                                           "summary.json",
                                           "junit.xml",
                                           "figures/fig3_time_histories.png",
@@ -167,14 +170,14 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
       EXPECT_GE(s.at("wall_s").get<double>(), j.at("planner").at("time_s").at("total").get<double>() * (1 - 1e-9));
     }
   }
-  EXPECT_EQ(stages, (std::vector<std::string>{"plan", "sim", "video", "figures", "summary"}));
+  EXPECT_EQ(stages, (std::vector<std::string>{"plan", "sim", "video", "figures", "report", "summary"}));
   EXPECT_EQ(j.at("checks").at("verdict"), "pass");
   EXPECT_EQ(j.at("checks").at("total"), 10);
 
   // the artifacts object lists exactly the files in the folder, with paths that exist
   std::set<std::string> listed;
   const auto& a = j.at("artifacts");
-  for (const char* k : {"plan_csv", "sim_csv", "video", "summary", "junit"}) {
+  for (const char* k : {"plan_csv", "sim_csv", "video", "report", "summary", "junit"}) {
     ASSERT_TRUE(a.contains(k)) << k;
     listed.insert(fs::relative(a.at(k).get<std::string>(), out_).string());
   }
@@ -189,6 +192,20 @@ TEST_F(CliRun, ForwardCiWritesEveryArtifactAndPasses) {
     EXPECT_EQ(h, 750);
   }
   EXPECT_EQ(listed, expected);
+
+  // the report embeds that very video, and names the verdict
+  {
+    std::ifstream rf(out_ + "/report.html", std::ios::binary), vf(out_ + "/transition.mp4", std::ios::binary);
+    const std::string report((std::istreambuf_iterator<char>(rf)), std::istreambuf_iterator<char>());
+    const std::string video((std::istreambuf_iterator<char>(vf)), std::istreambuf_iterator<char>());
+    const std::string tag = "src=\"data:video/mp4;base64,";
+    const size_t at = report.find(tag);
+    ASSERT_NE(at, std::string::npos);
+    const size_t end = report.find('"', at + tag.size());
+    EXPECT_EQ(end - at - tag.size(), (video.size() + 2) / 3 * 4);  // base64 length of the whole file
+    EXPECT_EQ(report.substr(at + tag.size(), 8), base64Encode(video.substr(0, 6)));
+    EXPECT_NE(report.find("<span class=\"verdict pass\">PASS</span>"), std::string::npos);
+  }
 
   // the video: H.264 at the scenario's size; frames = flight time / playback speed * fps, both ends
   const test::Mp4Probe p = test::probeMp4(out_ + "/transition.mp4");
@@ -222,7 +239,7 @@ TEST_F(CliRun, FailedCheckExitsOneWithATableAndAJunitReport) {
   EXPECT_NE(r.err.find("FAIL   tracking.max_alt_dev_m <= 0.5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("PASS   planner.duration_s <= 30"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("verdict: FAIL (3 of 5 checks failed)"), std::string::npos) << r.err;
-  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));  // render off
+  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "report.html", "summary.json"}));  // render off
 
   const nlohmann::json j = readJson(out_ + "/summary.json");
   EXPECT_EQ(j.at("run").at("status"), "checks_failed");
@@ -447,7 +464,7 @@ TEST_F(CliRun, KilledRunLeavesAnIncompleteSummaryAndTheNextRunClearsItsTemporary
   // the next run into the folder removes it
   const CliResult r = run("run " + scenario() + " --out " + out_ + " --no-video --no-figures");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
+  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "report.html", "summary.json"}));
   EXPECT_FALSE(fs::exists(out_ + "/" + staging));
 }
 

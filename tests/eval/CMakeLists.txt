@@ -4,6 +4,7 @@ find_package(LibXml2 REQUIRED)
 
 add_executable(eval_tests
   checks_test.cpp
+  run_report_test.cpp
   scenario_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE tiltwing_eval tiltwing_test_support GTest::gtest_main LibXml2::LibXml2)

@@ -134,7 +134,7 @@ TEST_F(OutputHardening, ASecondWriterIntoALockedFolderIsRefusedWithExitFive) {
   release.join();
   EXPECT_EQ(w.code, 0) << w.err;
   EXPECT_HAS(w.err, "[lock] waiting for the other tiltwing command writing into " + out_);
-  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "summary.json"}));
+  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "report.html", "summary.json"}));
 }
 
 TEST_F(OutputHardening, TwoRunsIntoOneFolderDoNotMix) {
@@ -149,7 +149,8 @@ TEST_F(OutputHardening, TwoRunsIntoOneFolderDoNotMix) {
   EXPECT_EQ(second.err.find("[plan]"), std::string::npos) << "refused before planning";
   ASSERT_EQ(exitCodeOf(first), 0) << slurp(dir_ + "/first.txt");
   // the folder holds the first run, whole and alone
-  EXPECT_EQ(filesUnder(out_), (std::set<std::string>{"plan.csv", "sim.csv", "transition.mp4", "summary.json"}));
+  EXPECT_EQ(filesUnder(out_),
+            (std::set<std::string>{"plan.csv", "sim.csv", "transition.mp4", "report.html", "summary.json"}));
   const nlohmann::json j = readJson(out_ + "/summary.json");
   EXPECT_EQ(j.at("scenario_file"), sc);
   EXPECT_EQ(j.at("run").at("status"), "ok");
@@ -340,7 +341,7 @@ TEST_F(OutputHardening, ATermAfterTheLastFileIsCompleteIsASuccess) {
   EXPECT_EQ(err.find("interrupted during summary"), std::string::npos) << err;
   const nlohmann::json j = readJson(out_ + "/summary.json");
   EXPECT_EQ(j.at("run").at("status"), "ok");
-  EXPECT_EQ(filesUnder(out_).size(), 9u) << "plan, sim, video, 5 figures, summary";
+  EXPECT_EQ(filesUnder(out_).size(), 10u) << "plan, sim, video, 5 figures, report, summary";
 }
 
 // ---- 9. stale outputs of an earlier, different run ----
