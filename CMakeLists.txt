@@ -82,6 +82,7 @@ add_subdirectory(render)
 add_subdirectory(eval)
 add_subdirectory(app)
 add_subdirectory(examples/c_controller)  # the example controller plugin (docs/simulator.md)
+add_subdirectory(python)  # the optional Python package (docs/python.md)
 
 if(TILTWING_BUILD_TESTS)
   enable_testing()

@@ -12,6 +12,7 @@ PKGS=(
   coinor-libipopt-dev coinor-libclp-dev libglpk-dev libsdp-dev
   libyaml-cpp-dev nlohmann-json3-dev libxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   clang libclang-rt-14-dev
 )
 

@@ -17,3 +17,4 @@ add_subdirectory(eval)
 add_subdirectory(app)
 add_subdirectory(render)
 add_subdirectory(hardening)
+add_subdirectory(python)  # pytest on the Python package, when it is built

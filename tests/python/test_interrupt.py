@@ -1,0 +1,38 @@
+"""Ctrl-C (SIGINT) stops the C++ work cleanly and raises KeyboardInterrupt; the next call works."""
+
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import tiltwing
+
+
+def test_interrupt_in_a_python_controller(scenario, planned):
+    calls = []
+
+    def control(t, s, r):
+        calls.append(t)
+        time.sleep(0.001)  # the flight's 2000-odd ticks then take seconds: time enough to see it stop early
+        if len(calls) == 100:
+            os.kill(os.getpid(), signal.SIGINT)
+        return r["T"], r["M"]
+
+    with pytest.raises(KeyboardInterrupt):
+        tiltwing.simulate(scenario, planned, controller=control)
+    assert 100 <= len(calls) < 1000  # stopped soon after, not at the end of the flight
+    assert tiltwing.simulate(scenario, planned, controller="open_loop").ok
+
+
+def test_interrupt_planning(scenario):
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            tiltwing.plan(scenario)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 3
