@@ -44,6 +44,8 @@ pybind11_add_module(tiltwing_python MODULE NO_EXTRAS  # no LTO: the link stays q
   scenario_binding.cpp
   plan_binding.cpp
   python_controller.cpp
+  render_binding.cpp
+  batch_binding.cpp
   sim_binding.cpp
   stepped_simulation.cpp
   stepped_simulator_binding.cpp

@@ -7,6 +7,7 @@
 #include "planner/plan_csv.h"
 #include "planner/planner.h"
 #include "python/bindings.h"
+#include "render/gl_context.h"
 #include "render/video_settings.h"
 #include "sim/aircraft_loader.h"
 #include "sim/plugin_controller.h"
@@ -27,6 +28,7 @@ PyObject* g_planning_error = nullptr;
 PyObject* g_simulation_error = nullptr;
 PyObject* g_plugin_error = nullptr;
 PyObject* g_output_error = nullptr;
+PyObject* g_render_error = nullptr;
 
 PyObject* newType(py::module_& m, const char* name, PyObject* base, const char* doc) {
   const std::string full = std::string("tiltwing.") + name;  // shown as tiltwing.ScenarioError
@@ -65,6 +67,10 @@ void translate(std::exception_ptr p) {
     PyErr_SetString(g_plugin_error, e.what());
   } catch (const OutputError& e) {
     PyErr_SetString(g_output_error, e.what());
+  } catch (const GlError& e) {
+    PyErr_SetString(g_render_error, (std::string(e.what()) +
+                                     " (the video and figures need Mesa's off-screen renderer, libosmesa6)")
+                                        .c_str());
   }
   // anything else falls through to pybind11's own translators (RuntimeError, ValueError, ...)
 }
@@ -82,6 +88,7 @@ void bindErrors(py::module_& m) {
   g_simulation_error = newType(m, "SimulationError", PyExc_RuntimeError, "A simulation that did not run to the end.");
   g_plugin_error = newType(m, "PluginError", PyExc_RuntimeError, "A controller plugin that failed to load or to run.");
   g_output_error = newType(m, "OutputError", PyExc_OSError, "An output file that could not be written.");
+  g_render_error = newType(m, "RenderError", PyExc_RuntimeError, "The off-screen OpenGL renderer failed.");
   py::register_exception_translator(&translate);
 }
 

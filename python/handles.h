@@ -9,6 +9,7 @@
 
 #include "eval/scenario.h"
 #include "planner/plan.h"
+#include "render/figures.h"
 #include "sim/simulator.h"
 
 namespace tiltwing::python {
@@ -18,6 +19,7 @@ struct PlanHandle {
   Plan plan;
   std::string source;          // names the plan in error messages ("plan.csv", "the plan of forward_ci.yaml")
   nlohmann::json summary;      // the planner object of summary.json; null for a plan read from a file
+  std::vector<IterationPoint> iterations;  // the tube program's iterations, for the figures; empty if read
 };
 
 /// A finished simulation and its summary.

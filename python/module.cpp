@@ -8,4 +8,6 @@ PYBIND11_MODULE(_tiltwing, m) {
   tiltwing::python::bindPlan(m);
   tiltwing::python::bindSim(m);
   tiltwing::python::bindSteppedSimulator(m);
+  tiltwing::python::bindRender(m);
+  tiltwing::python::bindBatch(m);
 }

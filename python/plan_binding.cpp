@@ -88,6 +88,9 @@ void bindPlan(py::module_& m) {
           if (!usable(r.status)) throw PlanningError(planFailureMessage(r, sc));
           h->summary = plannerSummary(r, sc);
           h->summary["objective"] = jsonNumber(finalObjective(r));
+          for (const IterationRecord& it : r.iterations) {
+            h->iterations.push_back({it.outer, it.inner, it.objective, it.tube_width_max_deg});
+          }
           h->plan = std::move(r.plan);
         });
         h->source = "the plan of " + sc.file;
