@@ -14,7 +14,7 @@ class PlanningError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A simulation that did not run to the end when its caller asked for one that must (exit code 4).
+/// A simulation stage that cannot go on: a batch's controller design that failed (the CLI's exit code 4).
 class SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
