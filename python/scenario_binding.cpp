@@ -50,6 +50,10 @@ void bindScenario(py::module_& m) {
                              "Rate of the simulation log [Hz] (sim.log_hz).")
       .def_property_readonly("extra_time_s", [](const Scenario& s) { return s.sim.extra_time_s; },
                              "Simulated time past the plan's end [s] (sim.extra_time_s).")
+      .def_property_readonly("wind", [](const Scenario& s) { return describeWind(s.wind); },
+                             "One-line description of the wind (section wind), e.g. 'calm'.")
+      .def_property_readonly("has_batch", [](const Scenario& s) { return s.batch.present; },
+                             "True if the scenario has a batch section (needed by batch()).")
       .def("__repr__", [](const Scenario& s) { return "<tiltwing.Scenario " + s.name + " from " + s.file + ">"; });
 
   m.def(

@@ -17,6 +17,7 @@ def test_settings_are_read(scenario):
     assert scenario.boundary["iw0_deg"] == pytest.approx(75)
     assert scenario.controller == "tvlqr"
     assert scenario.aircraft.endswith("models/vahana.xml")
+    assert scenario.wind == "calm" and not scenario.has_batch
 
 
 def bad_file(tmp_path):

@@ -1,4 +1,5 @@
-"""Ctrl-C (SIGINT) stops the C++ work cleanly and raises KeyboardInterrupt; the next call works."""
+"""The long C++ work releases the GIL; Ctrl-C (SIGINT) stops it cleanly and raises KeyboardInterrupt,
+and the next call works."""
 
 import os
 import signal
@@ -36,3 +37,18 @@ def test_interrupt_planning(scenario):
     finally:
         timer.cancel()
     assert time.monotonic() - start < 3
+
+
+def test_the_gil_is_released_while_planning(scenario):
+    # the main thread keeps running Python while another thread plans: its longest pause stays short
+    worker = threading.Thread(target=tiltwing.plan, args=(scenario,))
+    start = time.monotonic()
+    worker.start()
+    last, longest = time.monotonic(), 0.0
+    while worker.is_alive():
+        sum(range(1000))
+        now = time.monotonic()
+        longest, last = max(longest, now - last), now
+    worker.join()
+    assert time.monotonic() - start > 1  # planning took long enough to tell
+    assert longest < 0.5
