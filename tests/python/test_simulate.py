@@ -61,6 +61,14 @@ def test_the_comparison_is_sensitive_to_the_law(plugin_scenario, planned, plugin
     assert plugin_flight.metrics["max_alt_dev_m"] < 0.1 * open_loop.metrics["max_alt_dev_m"]
 
 
+def test_feed_forward_in_python_is_the_open_loop(scenario, planned):
+    # the reference handed to a callable is the one the C++ open_loop controller replays
+    py = tiltwing.simulate(scenario, planned, controller=lambda t, s, r: (r["T"], r["M"]))
+    cpp = tiltwing.simulate(scenario, planned, controller="open_loop")
+    for name in tiltwing.SimLog.columns:
+        np.testing.assert_array_equal(getattr(py.log, name), getattr(cpp.log, name), err_msg=name)
+
+
 def test_log_columns_and_units(scenario, planned):
     r = tiltwing.simulate(scenario, planned, controller="tvlqr")
     assert r.ok and r.status == "ok" and r.message == ""
