@@ -20,10 +20,10 @@ const std::vector<Command>& commands() {
       {"plan", "plan a robust minimum-energy transition (paper's Algorithm 1)",
        "tiltwing plan SCENARIO [--out DIR] [--wait]", {{"--out"}, {"--wait"}}, runPlan},
       {"sim", "replay a plan in MuJoCo under a tracking controller, with wind",
-       "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr|plugin] [--wait]",
+       "tiltwing sim SCENARIO [--plan DIR/plan.csv] [--out DIR] [--controller open_loop|tvlqr|plugin|mpc] [--wait]",
        {{"--plan", "--out", "--controller"}, {"--wait"}}, runSim},
       {"run", "the main job: plan, simulate, render video and figures, check thresholds, summarise",
-       "tiltwing run SCENARIO [--out DIR] [--controller open_loop|tvlqr|plugin] [--junit FILE] [--no-video] [--no-figures] [--wait]\n"
+       "tiltwing run SCENARIO [--out DIR] [--controller open_loop|tvlqr|plugin|mpc] [--junit FILE] [--no-video] [--no-figures] [--wait]\n"
        "                      [--camera side|chase|wide] [--width W] [--height H] [--fps N] [--crf N]\n"
        "                      [--speed auto|FACTOR] [--video-seconds S] [--samples N] [--fxaa|--no-fxaa]",
        {{"--out", "--controller", "--junit", "--camera", "--fps", "--width", "--height", "--speed", "--video-seconds",

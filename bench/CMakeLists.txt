@@ -10,6 +10,11 @@ add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE tiltwing_sim)
 target_compile_definitions(sim_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# mpc: solve times of the receding-horizon controller next to tvlqr on a plan (PLAN.csv argument)
+add_executable(mpc_bench mpc_bench.cpp)
+target_link_libraries(mpc_bench PRIVATE tiltwing_sim)
+target_compile_definitions(mpc_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # planner: Algorithm 1's stage times for N = 250 ... 8000 (the scaling table of the planner issue)
 add_executable(planner_bench planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE tiltwing_app)

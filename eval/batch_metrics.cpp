@@ -30,6 +30,11 @@ const std::vector<BatchMetric>& batchMetrics() {
       {"final_ground_speed_err_mps", [](const SampleRun& r) { return r.metrics.final_ground_speed_err_mps; }, true, "final mean V_g - V_f [m/s]", 1},
       {"final_alt_dev_m", [](const SampleRun& r) { return r.metrics.final_alt_dev_m; }, false, "final alt dev [m]", 1},
       {"duration_s", [](const SampleRun& r) { return r.metrics.duration_s; }, false, "simulated time [s]", 1},
+      {"mpc_solve_mean_ms", [](const SampleRun& r) { return r.metrics.mpc_solve_mean_ms; }, false, "mpc solve mean [ms]", 1},
+      {"mpc_solve_p99_ms", [](const SampleRun& r) { return r.metrics.mpc_solve_p99_ms; }, false, "mpc solve p99 [ms]", 1},
+      {"mpc_solve_max_ms", [](const SampleRun& r) { return r.metrics.mpc_solve_max_ms; }, false, "mpc solve max [ms]", 1},
+      {"mpc_fallbacks", [](const SampleRun& r) { return double(r.metrics.mpc_fallbacks); }, false, "mpc fallbacks", 1},
+      {"mpc_active_fraction", [](const SampleRun& r) { return r.metrics.mpc_active_fraction; }, false, "mpc solves with a limit active", 1},
   };
   // clang-format on
   return list;

@@ -3,9 +3,13 @@
 //
 //   sim:        {log_hz, timestep_s, extra_time_s, blend_speed_mps, max_airspeed_mps, max_deviation_m,
 //                alpha_e_min_dynamic_pressure_pa, final_speed_window_s}
-//   controller: {type: open_loop | tvlqr | plugin, rate_hz, linearise_every,
+//   controller: {type: open_loop | tvlqr | plugin | mpc, rate_hz, linearise_every,
 //                weights: {along_m, cross_m, speed_mps, normal_speed_mps, iw_deg, iw_rate_dps,
 //                          theta_deg, theta_rate_dps, thrust_N, torque_Nm},
+//                mpc: {horizon_s, update_hz, thrust_rate_Nps, torque_rate_Nmps, alpha_e_max_deg,
+//                      speed_margin_mps, soft_weight, soft_linear, max_iter, time_budget_ms, warm_start,
+//                      ancillary_feedback}
+//                     (read for any type, so that a batch's --controllers can add mpc),
 //                library: path.so (plugin only; relative to the file's folder),
 //                settings: {key: number or string, ...} (plugin only)}
 //   wind:       a list of components, each with a `model`:
@@ -56,6 +60,22 @@ void readWeights(YamlMap m, TrackingWeights* w) {
   m.finish();
 }
 
+void readMpc(YamlMap m, MpcSettings* s) {
+  s->horizon_s = m.number("horizon_s", s->horizon_s, 0.01, 60);
+  s->update_hz = m.number("update_hz", s->update_hz, 0.1, 10000);
+  s->thrust_rate_Nps = m.number("thrust_rate_Nps", s->thrust_rate_Nps, 1e-6, 1e9);
+  s->torque_rate_Nmps = m.number("torque_rate_Nmps", s->torque_rate_Nmps, 1e-6, 1e9);
+  s->alpha_e_max_deg = m.number("alpha_e_max_deg", s->alpha_e_max_deg, 0.1, 90);
+  s->speed_margin_mps = m.number("speed_margin_mps", s->speed_margin_mps, 0, 1000);
+  s->soft_weight = m.number("soft_weight", s->soft_weight, 1e-6, 1e9);
+  s->soft_linear = m.number("soft_linear", s->soft_linear, 0, 1e9);
+  s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 0, 1000));
+  s->time_budget_ms = m.number("time_budget_ms", s->time_budget_ms, 0, 60000);
+  s->warm_start = m.boolean("warm_start", s->warm_start);
+  s->ancillary_feedback = m.boolean("ancillary_feedback", s->ancillary_feedback);
+  m.finish();
+}
+
 // a plugin's flat settings map: each value a decimal number or else a string
 void readPluginSettings(YamlMap m, std::vector<PluginSetting>* out) {
   const std::vector<std::string> keys = m.keys();
@@ -101,6 +121,7 @@ void readController(YamlMap m, ControllerSettings* c) {
   c->rate_hz = m.number("rate_hz", c->rate_hz, 0.1, 10000);
   c->linearise_every = static_cast<int>(m.integer("linearise_every", c->linearise_every, 1, 1000));
   if (auto w = m.map("weights")) readWeights(*w, &c->weights);
+  if (auto p = m.map("mpc")) readMpc(*p, &c->mpc);
   readPlugin(m, c);
   m.finish();
 }

@@ -118,6 +118,14 @@ SimResult runSimStage(const Scenario& sc, const Plan& plan, const ControllerSett
                   100 * m.saturation_fraction);
     std::cerr << line << "\n";
   }
+  if (m.mpc_solves > 0) {
+    std::snprintf(line, sizeof(line),
+                  "[sim] mpc: %ld solves, %.2f ms mean, %.2f ms p99, %.2f ms max, %.1f iterations, %ld fallbacks, "
+                  "limits active in %.1f%%",
+                  m.mpc_solves, m.mpc_solve_mean_ms, m.mpc_solve_p99_ms, m.mpc_solve_max_ms, m.mpc_iterations_mean,
+                  m.mpc_fallbacks, 100 * m.mpc_active_fraction);
+    std::cerr << line << "\n";
+  }
   // a plan that violates (1)-(2) cannot be tracked closely by any controller: say so
   if (m.plan_vdot_residual_rms_g > 0.02 || m.plan_normal_residual_rms_g > 0.02) {
     std::snprintf(line, sizeof(line),
@@ -160,6 +168,15 @@ nlohmann::json trackingSummary(const SimResult& r, const Scenario& sc, const std
   j["steps_per_s"] = jsonNumber(m.steps_per_s);
   j["real_time_factor"] = jsonNumber(m.real_time_factor);
   j["design_s"] = jsonNumber(m.design_s);
+  if (m.mpc_solves > 0) {  // the mpc's solver figures (sim/tracking_metrics.h)
+    j["mpc_solves"] = m.mpc_solves;
+    j["mpc_solve_mean_ms"] = jsonNumber(m.mpc_solve_mean_ms);
+    j["mpc_solve_p99_ms"] = jsonNumber(m.mpc_solve_p99_ms);
+    j["mpc_solve_max_ms"] = jsonNumber(m.mpc_solve_max_ms);
+    j["mpc_iterations_mean"] = jsonNumber(m.mpc_iterations_mean);
+    j["mpc_fallbacks"] = m.mpc_fallbacks;
+    j["mpc_active_fraction"] = jsonNumber(m.mpc_active_fraction);
+  }
   j["plan_vdot_residual_rms_g"] = jsonNumber(m.plan_vdot_residual_rms_g);
   j["plan_normal_residual_rms_g"] = jsonNumber(m.plan_normal_residual_rms_g);
   j["control_hz"] = jsonNumber(sc.controller.rate_hz);

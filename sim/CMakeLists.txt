@@ -7,9 +7,11 @@ add_library(tiltwing_sim
   controller_registry.cpp
   model_check.cpp
   model_perturbation.cpp
+  mpc_controller.cpp
   mujoco_messages.cpp
   open_loop_controller.cpp
   plan_consistency.cpp
+  plan_linearisation.cpp
   plan_reference.cpp
   plugin_controller.cpp
   sim_log.cpp

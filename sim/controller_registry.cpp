@@ -7,6 +7,7 @@ const ControllerRegistry& controllerRegistry() {
       {"open_loop", &makeOpenLoopController},
       {"tvlqr", &makeTvlqrController},
       {"plugin", &makePluginController},
+      {"mpc", &makeMpcController},
   };
   return registry;
 }

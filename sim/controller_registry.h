@@ -25,7 +25,7 @@ using ControllerRegistry = std::vector<ControllerEntry>;
 /// The built-in controllers, in the order the help texts list them.
 const ControllerRegistry& controllerRegistry();
 
-/// The registry's names, comma-separated ("open_loop, tvlqr").
+/// The registry's names, comma-separated ("open_loop, tvlqr, ...").
 std::string controllerNames(const ControllerRegistry& registry = controllerRegistry());
 
 /// Makes the controller named by c.settings.type from `registry`; nullptr if none has that name.
@@ -36,5 +36,6 @@ std::unique_ptr<Controller> makeController(const ControllerContext& c,
 std::unique_ptr<Controller> makeOpenLoopController(const ControllerContext& c);  // open_loop_controller.cpp
 std::unique_ptr<Controller> makeTvlqrController(const ControllerContext& c);     // tvlqr_controller.cpp
 std::unique_ptr<Controller> makePluginController(const ControllerContext& c);    // plugin_controller.cpp
+std::unique_ptr<Controller> makeMpcController(const ControllerContext& c);       // mpc_controller.cpp
 
 }  // namespace tiltwing

@@ -294,6 +294,7 @@ void Simulator::run(const TrackingDesign& design, const AircraftParams& params, 
   res.metrics.steps = steps;
   res.metrics.steps_per_s = wall > 0 ? steps / wall : 0;
   res.metrics.real_time_factor = wall > 0 ? steps * dt / wall : 0;
+  if (flight) flight->addMetrics(&res.metrics);
   res.metrics.plan_vdot_residual_rms_g = design.consistency().vdot_rms_g;
   res.metrics.plan_normal_residual_rms_g = design.consistency().normal_rms_g;
 }

@@ -12,9 +12,12 @@
 #include "planner/aircraft_params.h"
 
 #include "sim/aircraft_indices.h"
+#include "sim/mpc_settings.h"
 #include "sim/plan_reference.h"
 
 namespace tiltwing {
+
+struct TrackingMetrics;
 
 /// A controller kind: its name in the scenario's `controller.type` and in the registry
 /// (sim/controller_registry.h).
@@ -63,6 +66,7 @@ struct ControllerSettings {
   int linearise_every = 5;        // linearise every this many ticks (20 Hz at 100 Hz); A, B are linear
                                   // in between: the plan changes over seconds, not ticks
   int terminal_iterations = 20000;  // Riccati iterations for the terminal cost (DARE at the plan's end)
+  MpcSettings mpc;                // mpc: horizon, rates, limits and solver budget (sim/mpc_settings.h)
   std::string library;            // plugin: the shared library; a scenario's relative path is resolved
                                   // against its folder when read; empty for the built-in controllers
   std::vector<PluginSetting> plugin_settings;  // plugin: its own settings, in the YAML's order
@@ -97,6 +101,8 @@ class ControllerFlight {
   virtual ~ControllerFlight() = default;
   /// The inputs at time t for the state in d.
   virtual ControlInputs compute(double t, const mjData* d) = 0;
+  /// Adds this flight's own figures (the mpc's solve times) to the run's metrics; none by default.
+  virtual void addMetrics(TrackingMetrics* /*m*/) const {}
 };
 
 /// The interface of a tracking controller: designed once on the plan, then asked for (T, M) at its

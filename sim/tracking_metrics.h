@@ -61,6 +61,13 @@ struct TrackingMetrics {
   double steps_per_s = 0;             // physics steps per wall-clock second, stepping loop only
   double real_time_factor = 0;        // simulated seconds per wall-clock second
   double design_s = 0;                // controller design time (tvlqr linearisation and Riccati)
+  long mpc_solves = 0;                // mpc: horizon problems solved (one per update)
+  double mpc_solve_mean_ms = 0;       // mpc: wall time of one solve, mean, 99th percentile and max [ms]
+  double mpc_solve_p99_ms = 0;
+  double mpc_solve_max_ms = 0;
+  double mpc_iterations_mean = 0;     // mpc: interior-point iterations per solve
+  long mpc_fallbacks = 0;             // mpc: updates that failed or overran and flew tvlqr instead
+  double mpc_active_fraction = 0;     // mpc: share of solves with a limit active somewhere in the horizon
   double plan_vdot_residual_rms_g = 0;   // the plan's own residual of (1) (sim/plan_consistency.h)
   double plan_normal_residual_rms_g = 0; // and of (2)
 };

@@ -60,6 +60,52 @@ TEST(Scenario, P1SolverAcceptsStructuredAndListsTheValues) {
     EXPECT_NE(e.find(v), std::string::npos) << v << " missing from: " << e;
 }
 
+TEST(Scenario, MpcSettingsParseForAnyControllerType) {
+  const std::string mpc =
+      "controller:\n  type: mpc\n  mpc:\n    horizon_s: 2\n    update_hz: 10\n    thrust_rate_Nps: 3000\n"
+      "    torque_rate_Nmps: 150\n    alpha_e_max_deg: 14\n    speed_margin_mps: 1\n    soft_weight: 500\n"
+      "    soft_linear: 50\n    max_iter: 12\n    time_budget_ms: 8\n    warm_start: false\n"
+      "    ancillary_feedback: true\n";
+  const Scenario sc = parseScenario(base("", mpc), kDir + "inline.yaml");
+  EXPECT_EQ(sc.controller.type.name, "mpc");
+  const MpcSettings& m = sc.controller.mpc;
+  EXPECT_DOUBLE_EQ(m.horizon_s, 2);
+  EXPECT_DOUBLE_EQ(m.update_hz, 10);
+  EXPECT_DOUBLE_EQ(m.thrust_rate_Nps, 3000);
+  EXPECT_DOUBLE_EQ(m.torque_rate_Nmps, 150);
+  EXPECT_DOUBLE_EQ(m.alpha_e_max_deg, 14);
+  EXPECT_DOUBLE_EQ(m.speed_margin_mps, 1);
+  EXPECT_DOUBLE_EQ(m.soft_weight, 500);
+  EXPECT_DOUBLE_EQ(m.soft_linear, 50);
+  EXPECT_EQ(m.max_iter, 12);
+  EXPECT_DOUBLE_EQ(m.time_budget_ms, 8);
+  EXPECT_FALSE(m.warm_start);
+  EXPECT_TRUE(m.ancillary_feedback);
+  // the defaults of sim/mpc_settings.h when absent; the block is read for tvlqr too (a batch's
+  // --controllers may add mpc)
+  const Scenario d = parseScenario(base(), kDir + "inline.yaml");
+  EXPECT_DOUBLE_EQ(d.controller.mpc.horizon_s, MpcSettings().horizon_s);
+  EXPECT_TRUE(d.controller.mpc.warm_start);
+  const Scenario t = parseScenario(base("", "controller:\n  type: tvlqr\n  mpc:\n    horizon_s: 3\n"), kDir + "inline.yaml");
+  EXPECT_DOUBLE_EQ(t.controller.mpc.horizon_s, 3);
+}
+
+TEST(Scenario, MpcSettingsAreStrict) {
+  std::string e = errorOf(base("", "controller:\n  type: mpc\n  mpc:\n    horizon: 2\n"));
+  EXPECT_NE(e.find("inline.yaml:13"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'controller.mpc.horizon'"), std::string::npos) << e;
+  e = errorOf(base("", "controller:\n  mpc:\n    max_iter: -1\n"));
+  EXPECT_NE(e.find("controller.mpc.max_iter"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside"), std::string::npos) << e;
+  e = errorOf(base("", "controller:\n  mpc:\n    horizon_s: long\n"));
+  EXPECT_NE(e.find("controller.mpc.horizon_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+  e = errorOf(base("", "controller:\n  mpc:\n    warm_start: 3\n"));
+  EXPECT_NE(e.find("controller.mpc.warm_start"), std::string::npos) << e;
+  e = errorOf(base("", "controller:\n  mpc: 3\n"));
+  EXPECT_NE(e.find("controller.mpc"), std::string::npos) << e;
+}
+
 TEST(Scenario, MissingModelIsReported) {
   std::string t = base();
   t.replace(t.find("../models/vahana.xml"), 20, "../models/none.xml");

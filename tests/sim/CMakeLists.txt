@@ -3,7 +3,9 @@ add_executable(sim_tests
   aerodynamics_test.cpp
   aircraft_loader_test.cpp
   controller_registry_test.cpp
+  lq_horizon_test.cpp
   model_perturbation_test.cpp
+  mpc_controller_test.cpp
   mujoco_test_env.cpp
   paper_reference.cpp
   physics_check_test.cpp

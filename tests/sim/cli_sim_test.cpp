@@ -82,6 +82,23 @@ TEST_F(CliSim, ControllerOptionOverridesTheScenario) {
   EXPECT_EQ(nlohmann::json::parse(in)["tracking"]["controller"], "open_loop");
 }
 
+TEST_F(CliSim, MpcWritesItsSolverFiguresIntoTracking) {
+  const CliResult r = tiltwing(args(scenario("controller:\n  type: tvlqr\n  mpc:\n    horizon_s: 1\n"),
+                                    "--controller mpc"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("[sim] mpc: "), std::string::npos) << r.err;
+  std::ifstream in(dir_ + "/out/summary.json");
+  const nlohmann::json t = nlohmann::json::parse(in)["tracking"];
+  EXPECT_EQ(t["controller"], "mpc");
+  for (const char* key : {"mpc_solves", "mpc_solve_mean_ms", "mpc_solve_p99_ms", "mpc_solve_max_ms",
+                          "mpc_iterations_mean", "mpc_fallbacks", "mpc_active_fraction"}) {
+    EXPECT_TRUE(t.contains(key)) << key;
+  }
+  EXPECT_GT(t["mpc_solves"].get<long>(), 0);
+  EXPECT_LE(t["mpc_fallbacks"].get<long>(), t["mpc_solves"].get<long>());
+  EXPECT_LE(t["mpc_solve_p99_ms"].get<double>(), t["mpc_solve_max_ms"].get<double>());
+}
+
 TEST_F(CliSim, MissingPlanIsBadInput) {
   const CliResult r = tiltwing("sim '" + scenario() + "' --plan '" + dir_ + "/none.csv' --out '" + dir_ + "/out'");
   EXPECT_EQ(r.code, 2);
@@ -104,9 +121,10 @@ TEST_F(CliSim, UnknownControllerIsBadInput) {
   CliResult r = tiltwing(args(scenario(), "--controller pid"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown controller 'pid'"), std::string::npos) << r.err;
-  r = tiltwing(args(scenario("controller:\n  type: mpc\n")));
+  r = tiltwing(args(scenario("controller:\n  type: nmpc\n")));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("scenario.yaml:11: key 'controller.type': unknown value 'mpc'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scenario.yaml:11: key 'controller.type': unknown value 'nmpc'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("open_loop, tvlqr, plugin, mpc"), std::string::npos) << r.err;
   EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
 }
 

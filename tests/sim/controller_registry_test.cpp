@@ -33,12 +33,15 @@ std::unique_ptr<Controller> makeConstantTorque(const ControllerContext& c) {
 }
 
 TEST(ControllerRegistry, ListsTheBuiltInControllersByName) {
-  EXPECT_EQ(controllerNames(), "open_loop, tvlqr, plugin");
+  EXPECT_EQ(controllerNames(), "open_loop, tvlqr, plugin, mpc");
   ControllerType t;
   EXPECT_EQ(toString(t), std::string("tvlqr"));  // the default
   ASSERT_TRUE(parseControllerType("open_loop", &t));
   EXPECT_EQ(toString(t), std::string("open_loop"));
-  EXPECT_FALSE(parseControllerType("mpc", &t));
+  ASSERT_TRUE(parseControllerType("mpc", &t));
+  EXPECT_EQ(toString(t), std::string("mpc"));
+  ASSERT_TRUE(parseControllerType("open_loop", &t));
+  EXPECT_FALSE(parseControllerType("nmpc", &t));
   EXPECT_EQ(toString(t), std::string("open_loop"));  // unchanged on failure
 }
 
@@ -47,7 +50,7 @@ TEST(ControllerRegistry, AThirdControllerIsOneMakeFunctionAndOneEntry) {
   const AircraftParams params = readAircraftParams(model.get(), kModel);
   ControllerRegistry registry = controllerRegistry();
   registry.push_back({"constant_torque", &makeConstantTorque});
-  EXPECT_EQ(controllerNames(registry), "open_loop, tvlqr, plugin, constant_torque");
+  EXPECT_EQ(controllerNames(registry), "open_loop, tvlqr, plugin, mpc, constant_torque");
 
   const Plan plan = ref::trimPlan(20, 1, 0.1);
   SimSettings s;

@@ -1,0 +1,156 @@
+// The mpc controller in closed loop on plans built independently (tests/sim/paper_reference.h): it
+// tracks like tvlqr in calm air, rejects a gust, counts its solves, and a failing solver falls back to
+// tvlqr without a crash.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "paper_reference.h"
+#include "sim/aircraft_loader.h"
+#include "sim/simulator.h"
+
+namespace tiltwing {
+namespace {
+
+const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
+
+class MpcControllerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = loadModel(kModel).release();
+    params_ = readAircraftParams(model_, kModel);
+  }
+  static void TearDownTestSuite() {
+    mj_deleteModel(model_);
+    model_ = nullptr;
+  }
+  SimResult run(const Plan& plan, ControllerSettings c, const WindSettings& wind = {}) {
+    SimSettings s;
+    s.initial_tilt_rate = 0;
+    return simulate(model_, params_, plan, s, wind, c);
+  }
+  static ControllerSettings settings(const char* type) {
+    ControllerSettings c;
+    c.type.name = type;
+    c.mpc.time_budget_ms = 0;  // deterministic: no fallback from the machine's load
+    return c;
+  }
+  static mjModel* model_;
+  static AircraftParams params_;
+};
+mjModel* MpcControllerTest::model_ = nullptr;
+AircraftParams MpcControllerTest::params_;
+
+void print(const char* name, const TrackingMetrics& m) {
+  std::printf("%-22s %-6s alt %.3f m, V err %.3f m/s, ae %.2f deg, solves %ld (mean %.3f ms, p99 %.3f ms, max %.3f ms, "
+              "%.1f iterations), fallbacks %ld, active %.3f, x%.1f real time\n",
+              name, m.controller.c_str(), m.max_alt_dev_m, m.max_speed_err_mps, m.max_alpha_e_deg, m.mpc_solves,
+              m.mpc_solve_mean_ms, m.mpc_solve_p99_ms, m.mpc_solve_max_ms, m.mpc_iterations_mean, m.mpc_fallbacks,
+              m.mpc_active_fraction, m.real_time_factor);
+}
+
+WindSettings verticalGust() {
+  WindSettings w;
+  w.gust.enabled = true;
+  w.gust.amplitude_mps = 5;
+  w.gust.start_m = 150;
+  w.gust.gradient_length_m = 30;
+  w.gust.direction_deg = 90;
+  return w;
+}
+
+// the integrated plans fly alpha_e up to 22 deg: their limit here is above that
+ControllerSettings mpcAbovePlan() {
+  ControllerSettings c;
+  c.type.name = "mpc";
+  c.mpc.time_budget_ms = 0;
+  c.mpc.alpha_e_max_deg = 30;
+  return c;
+}
+
+TEST_F(MpcControllerTest, TracksAnIntegratedPlanLikeTvlqr) {
+  const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
+  const SimResult lqr = run(plan, settings("tvlqr"));
+  const SimResult mpc = run(plan, mpcAbovePlan());
+  ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
+  ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
+  print("integrated plan", lqr.metrics);
+  print("integrated plan", mpc.metrics);
+  EXPECT_LT(mpc.metrics.max_alt_dev_m, 0.02);
+  EXPECT_LT(mpc.metrics.max_speed_err_mps, 0.02);
+  // one solve per update at 20 Hz over the 35 s plan, none failed
+  EXPECT_NEAR(mpc.metrics.mpc_solves, 35 * 20 + 1, 1);
+  EXPECT_EQ(mpc.metrics.mpc_fallbacks, 0);
+  EXPECT_GT(mpc.metrics.mpc_solve_mean_ms, 0);
+  EXPECT_LE(mpc.metrics.mpc_solve_mean_ms, mpc.metrics.mpc_solve_p99_ms);
+  EXPECT_LE(mpc.metrics.mpc_solve_p99_ms, mpc.metrics.mpc_solve_max_ms);
+  EXPECT_EQ(lqr.metrics.mpc_solves, 0);  // tvlqr has no solver figures
+}
+
+TEST_F(MpcControllerTest, RejectsAGustAtLeastAsWellAsTvlqr) {
+  const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
+  const SimResult lqr = run(plan, settings("tvlqr"), verticalGust());
+  const SimResult mpc = run(plan, mpcAbovePlan(), verticalGust());
+  ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
+  ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
+  print("integrated plan + gust", lqr.metrics);
+  print("integrated plan + gust", mpc.metrics);
+  EXPECT_LT(mpc.metrics.max_alt_dev_m, 1.05 * lqr.metrics.max_alt_dev_m);
+  EXPECT_EQ(mpc.metrics.mpc_fallbacks, 0);
+}
+
+TEST_F(MpcControllerTest, KeepsTheAlphaELimitTvlqrBreaks) {
+  // the integrated plan itself flies alpha_e to 22 deg; tvlqr follows it, the mpc holds 15 deg
+  // (a soft limit: within a degree), giving up some tracking for it
+  const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
+  const SimResult lqr = run(plan, settings("tvlqr"));
+  const SimResult mpc = run(plan, settings("mpc"));
+  ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
+  ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
+  print("alpha_e limit 15 deg", lqr.metrics);
+  print("alpha_e limit 15 deg", mpc.metrics);
+  EXPECT_GT(lqr.metrics.max_alpha_e_deg, 20);
+  EXPECT_LT(mpc.metrics.max_alpha_e_deg, 16);
+  EXPECT_GT(mpc.metrics.mpc_active_fraction, 0);
+  EXPECT_EQ(mpc.metrics.mpc_fallbacks, 0);
+}
+
+TEST_F(MpcControllerTest, AFailingSolverFliesTvlqrAndCountsTheFallbacks) {
+  // max_iter 0: every solve stops at its iteration limit, so every update flies tvlqr, and the
+  // flight is tvlqr's exactly
+  const Plan plan = ref::integratedPlan(0.5, 20, 15, 2, 0.05);
+  ControllerSettings c = settings("mpc");
+  c.mpc.max_iter = 0;
+  const SimResult mpc = run(plan, c, verticalGust());
+  const SimResult lqr = run(plan, settings("tvlqr"), verticalGust());
+  ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
+  ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
+  print("max_iter 0", mpc.metrics);
+  EXPECT_GT(mpc.metrics.mpc_solves, 300);
+  EXPECT_EQ(mpc.metrics.mpc_fallbacks, mpc.metrics.mpc_solves);
+  ASSERT_EQ(mpc.log.size(), lqr.log.size());
+  for (size_t i = 0; i < mpc.log.size(); ++i) {
+    ASSERT_EQ(mpc.log.thrust[i], lqr.log.thrust[i]) << "t = " << mpc.log.t[i];
+    ASSERT_EQ(mpc.log.alt[i], lqr.log.alt[i]) << "t = " << mpc.log.t[i];
+  }
+  // a budget no solve can meet: the same fallback, for the time reason
+  c.mpc.max_iter = 30;
+  c.mpc.time_budget_ms = 1e-6;
+  const SimResult late = run(plan, c);
+  ASSERT_EQ(late.status, SimStatus::Ok) << late.message;
+  EXPECT_EQ(late.metrics.mpc_fallbacks, late.metrics.mpc_solves);
+}
+
+TEST_F(MpcControllerTest, AnUpdateRateThatDoesNotDivideTheControlRateFailsTheDesign) {
+  const Plan plan = ref::trimPlan(0.5, 1, 0.1);
+  ControllerSettings c = settings("mpc");
+  c.mpc.update_hz = 30;  // 100 Hz / 30 Hz is not whole
+  const SimResult r = run(plan, c);
+  EXPECT_EQ(r.status, SimStatus::DesignFailed);
+  EXPECT_NE(r.message.find("update_hz"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace tiltwing
