@@ -2,8 +2,9 @@
 // horizon problem (sim/lq_horizon.h) from the measured state: the tvlqr linearisation about the plan
 // (sim/plan_linearisation.h) composed over one update, tvlqr's Bryson cost plus an input-rate cost, the
 // thrust and torque limits as hard bounds, alpha_e and V linearised about the plan as soft limits, and
-// tvlqr's cost-to-go as the terminal cost. The first correction is held until the next update. A solve
-// that fails or overruns its budget flies tvlqr until the next update (counted as a fallback).
+// tvlqr's cost-to-go as the terminal cost. The first correction is held until the next update (with
+// ancillary_feedback, plus tvlqr's gain on the error from the prediction). A solve that fails or
+// overruns its budget flies tvlqr until the next update (counted as a fallback).
 #include "sim/controller_registry.h"
 
 #include <algorithm>

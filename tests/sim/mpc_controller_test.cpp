@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +142,29 @@ TEST_F(MpcControllerTest, AFailingSolverFliesTvlqrAndCountsTheFallbacks) {
   const SimResult late = run(plan, c);
   ASSERT_EQ(late.status, SimStatus::Ok) << late.message;
   EXPECT_EQ(late.metrics.mpc_fallbacks, late.metrics.mpc_solves);
+}
+
+TEST_F(MpcControllerTest, FlightsOnThreadsShareOneDesign) {
+  // a batch shares the designed controller read-only; each flight keeps its own solver and warm start
+  const Plan plan = ref::integratedPlan(0.5, 20, 15, 2, 0.05);
+  SimSettings s;
+  s.initial_tilt_rate = 0;
+  const TrackingDesign design(model_, params_, plan, s, mpcAbovePlan());
+  ASSERT_EQ(design.status(), SimStatus::Ok) << design.message();
+  WindSettings calm, gust = verticalGust();
+  SimResult alone, a, b;
+  Simulator(model_, s).run(design, params_, gust, &alone);
+  std::thread ta([&] { Simulator(model_, s).run(design, params_, gust, &a); });
+  std::thread tb([&] { Simulator(model_, s).run(design, params_, calm, &b); });
+  ta.join();
+  tb.join();
+  ASSERT_EQ(alone.status, SimStatus::Ok) << alone.message;
+  ASSERT_EQ(a.status, SimStatus::Ok) << a.message;
+  ASSERT_EQ(b.status, SimStatus::Ok) << b.message;
+  ASSERT_EQ(a.log.size(), alone.log.size());
+  for (size_t i = 0; i < a.log.size(); ++i) ASSERT_EQ(a.log.alt[i], alone.log.alt[i]) << "t = " << a.log.t[i];
+  EXPECT_EQ(a.metrics.mpc_solves, alone.metrics.mpc_solves);
+  EXPECT_GT(a.metrics.max_alt_dev_m, 10 * b.metrics.max_alt_dev_m);  // the other flight flew calm air
 }
 
 TEST_F(MpcControllerTest, AnUpdateRateThatDoesNotDivideTheControlRateFailsTheDesign) {
