@@ -80,7 +80,7 @@ sim:
   max_deviation_m: 5000
 
 controller:
-  type: tvlqr              # open_loop (planned T, M only) | tvlqr (plus time-varying LQR feedback)
+  type: tvlqr              # open_loop (planned T, M only) | tvlqr (plus time-varying LQR feedback) | mpc
   rate_hz: 100             # commands held between ticks (zero-order hold)
   linearise_every: 5       # mjd_transitionFD every 5 ticks (20 Hz), A and B linear in between
   weights:                 # Bryson's rule: the largest acceptable size of each term
@@ -94,6 +94,19 @@ controller:
     theta_rate_dps: 20
     thrust_N: 500          #   thrust correction
     torque_Nm: 25          #   tilt-torque correction
+  mpc:                     # the receding-horizon controller (--controller mpc; docs/architecture.md)
+    horizon_s: 1.5         #   prediction horizon; tvlqr's cost-to-go prices what lies beyond
+    update_hz: 20          #   re-solve rate (a divisor of rate_hz); the correction is held in between
+    thrust_rate_Nps: 20000 #   Bryson maxima of the correction's rate of change
+    torque_rate_Nmps: 1000
+    alpha_e_max_deg: 15    #   soft |alpha_e| limit, linearised about the plan
+    speed_margin_mps: 2    #   soft V <= V_bar + this
+    soft_weight: 1000      #   cost of a soft-limit violation: quadratic per (deg or m/s)^2
+    soft_linear: 100       #   and linear per deg or m/s
+    max_iter: 30           #   interior-point iterations per solve
+    time_budget_ms: 25     #   a solve that fails or takes longer flies tvlqr until the next update
+    warm_start: true       #   from the previous solution shifted by one update
+    ancillary_feedback: false  # tvlqr's gain on the error from the prediction between updates
 
 wind:                      # a list of components that add up: constant, one_minus_cosine, dryden
   - model: one_minus_cosine
