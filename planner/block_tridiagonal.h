@@ -1,6 +1,7 @@
 // Block-tridiagonal symmetric LDL^T without pivoting, for quasi-definite KKT matrices ordered by stage.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -20,8 +21,11 @@ namespace tiltwing {
 /// factorised by the block recursion S_0 = A_0, S_{k+1} = A_{k+1} - B_k S_k^{-1} B_k^T, each S_k by a dense
 /// LDL^T with diagonal pivoting inside the block. That exists and is stable for quasi-definite matrices (a positive definite
 /// block for the primal slots, a negative definite one for the dual slots, in any interleaving), which is
-/// what the regularised interior-point KKT system is. Cost per block: about (7/3) NB^3 flops to factorise and
-/// 6 NB^2 to solve; memory 4 NB^2 doubles. Nothing is allocated after resize().
+/// what the regularised interior-point KKT system is. Stage-wise programs couple a stage to the previous one
+/// through a few of its slots only: setCoupledRows(c) declares that only the first c rows of every B_k are
+/// nonzero, and the recursion then works on c x NB couplings instead of NB x NB. Cost per block: about
+/// NB^3 / 3 + c NB^2 + c^2 NB flops to factorise and 2 NB^2 + 4 c NB to solve; memory 4 NB^2 doubles.
+/// Nothing is allocated after resize().
 template <int NB>
 class BlockTridiagonalLdlt {
  public:
@@ -49,11 +53,54 @@ class BlockTridiagonalLdlt {
   const Block& diag(int k) const { return a_[k]; }
   const Block& sub(int k) const { return b_[k]; }
 
+  /// Promises that rows c .. NB-1 of every sub-diagonal block are zero (default c = NB: none is).
+  void setCoupledRows(int c) { coupled_ = std::clamp(c, 0, NB); }
+  int coupledRows() const { return coupled_; }
+
   /// Factorises K. The first `positive` slots of every block must give positive pivots and the rest
   /// negative ones (the inertia of a quasi-definite matrix). A pivot of the wrong sign but below
   /// kPivotTolerance times its diagonal entry (rounding) is perturbed; a larger one, or a non-finite pivot,
   /// returns false, so that the caller can raise its regularisation.
-  bool factorize(int positive) {
+  bool factorize(int positive) { return factorizeAs<NB>(positive); }
+
+  /// Pivots of the last factorize() that were perturbed to kPivotTolerance times their diagonal entry.
+  int perturbedPivots() const { return perturbed_; }
+  static constexpr double kPivotTolerance = 1e-14;
+
+  /// Solves K x = r in place (`x` holds r on entry, one vector per block).
+  void solve(Vec* x) const { solveAs<NB>(x); }
+
+  /// y = K x with the stored (unfactorised) blocks; for iterative refinement.
+  void multiply(const Vec* x, Vec* y) const {
+    const int nb = blocks();
+    // lazyProduct: Eigen would send an 8 x 8 product through its general kernel, at 3x the cost
+    for (int k = 0; k < nb; ++k) {
+      y[k] = a_[k].lazyProduct(x[k]);
+      if (k > 0) y[k] += b_[k - 1].lazyProduct(x[k - 1]);
+      if (k + 1 < nb) y[k] += b_[k].transpose().lazyProduct(x[k + 1]);
+    }
+  }
+
+  /// Floating-point operations of one factorize() and one solve() for `blocks` blocks (leading terms),
+  /// with `coupled` rows per sub-diagonal block.
+  static double factorFlops(int blocks, int coupled = NB) {
+    const double n = NB, c = coupled;
+    // LDL^T n^3/3, W = L^{-1} P B^T with c right-hand sides c n^2, the update W D^{-1} W^T c^2 n
+    return blocks * (n * n * n / 3 + c * n * n + c * c * n);
+  }
+  static double solveFlops(int blocks, int coupled = NB) {
+    const double n = NB, c = coupled;
+    // the two triangular solves (n^2 each) and the two products with the coupling (2 c n each)
+    return blocks * (2 * n * n + 4 * c * n);
+  }
+
+ private:
+  // The factor is K = M diag(D) M^T with M unit lower and banded: its diagonal blocks P_k^T L_k and its
+  // sub-diagonal blocks F_k = B_k P_k^T L_k^{-T} D_k^{-1}, of which only the first C rows are nonzero.
+  // l_ holds L_k (strictly lower) with D_k on its diagonal, c_ holds F_k in its first C rows.
+  template <int C>
+  bool factorizeAs(int positive) {
+    if (C > 1 && C > coupled_) return factorizeAs<(C > 1 ? C - 1 : 1)>(positive);
     const int nb = blocks();
     perturbed_ = 0;
     Block s = a_[0];
@@ -61,50 +108,53 @@ class BlockTridiagonalLdlt {
       if (!ldlInPlace(&s, &perm_[k], positive)) return false;
       l_[k] = s;
       if (k + 1 == nb) break;
-      // c_k = B_k S_k^{-1}; S_{k+1} = A_{k+1} - c_k B_k^T
-      Block t = b_[k].transpose();
-      ldlSolveInPlace(l_[k], perm_[k], &t);
-      c_[k] = t.transpose();
-      s.noalias() = a_[k + 1] - b_[k] * t;
+      // W^T = L^{-1} P B^T (NB x C), F = W D^{-1}, S_{k+1} = A_{k+1} - W D^{-1} W^T on the first C slots
+      // row-wise access: row-major (a single column must stay column-major)
+      using Coupling = Eigen::Matrix<double, NB, C, C == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+      Coupling wt;
+      for (int i = 0; i < NB; ++i) wt.row(i) = b_[k].template topRows<C>().col(perm_[k][i]).transpose();
+      for (int j = 0; j < NB; ++j) {
+        for (int i = j + 1; i < NB; ++i) wt.row(i) -= s(i, j) * wt.row(j);
+      }
+      Coupling ft;
+      for (int i = 0; i < NB; ++i) ft.row(i) = wt.row(i) / s(i, i);
+      c_[k].template topRows<C>() = ft.transpose();
+      s = a_[k + 1];
+      s.template topLeftCorner<C, C>() -= ft.transpose().lazyProduct(wt);
     }
     return true;
   }
 
-  /// Pivots of the last factorize() that were perturbed to kPivotTolerance times their diagonal entry.
-  int perturbedPivots() const { return perturbed_; }
-  static constexpr double kPivotTolerance = 1e-14;
-
-  /// Solves K x = r in place (`x` holds r on entry, one vector per block).
-  void solve(Vec* x) const {
+  template <int C>
+  void solveAs(Vec* x) const {
+    if (C > 1 && C > coupled_) return solveAs<(C > 1 ? C - 1 : 1)>(x);
     const int nb = blocks();
-    for (int k = 0; k + 1 < nb; ++k) x[k + 1].noalias() -= c_[k] * x[k];
-    for (int k = 0; k < nb; ++k) ldlSolveInPlace(l_[k], perm_[k], &x[k]);
-    for (int k = nb - 2; k >= 0; --k) x[k].noalias() -= c_[k].transpose() * x[k + 1];
-  }
-
-  /// y = K x with the stored (unfactorised) blocks; for iterative refinement.
-  void multiply(const Vec* x, Vec* y) const {
-    const int nb = blocks();
+    // forward: y_k = L_k^{-1} P_k (r_k - F_{k-1} y_{k-1}), kept in x_k in pivoted order
     for (int k = 0; k < nb; ++k) {
-      y[k].noalias() = a_[k] * x[k];
-      if (k > 0) y[k].noalias() += b_[k - 1] * x[k - 1];
-      if (k + 1 < nb) y[k].noalias() += b_[k].transpose() * x[k + 1];
+      if (k > 0) {
+        // x[k - 1] holds y_{k-1} in pivoted order, as F's columns are
+        x[k].template head<C>() -= c_[k - 1].template topRows<C>().lazyProduct(x[k - 1]);
+      }
+      const Block& l = l_[k];
+      Vec y;
+      for (int i = 0; i < NB; ++i) y(i) = x[k](perm_[k][i]);
+      for (int j = 0; j < NB; ++j) {
+        for (int i = j + 1; i < NB; ++i) y(i) -= l(i, j) * y(j);
+      }
+      x[k] = y;
+    }
+    // diagonal and backward: x_k = P_k^T L_k^{-T} (D_k^{-1} y_k - F_k^T x_{k+1})
+    for (int k = nb - 1; k >= 0; --k) {
+      const Block& l = l_[k];
+      Vec y = x[k].cwiseQuotient(l.diagonal());
+      if (k + 1 < nb) y -= c_[k].template topRows<C>().transpose().lazyProduct(x[k + 1].template head<C>());
+      for (int j = NB - 1; j >= 0; --j) {
+        for (int i = j + 1; i < NB; ++i) y(j) -= l(i, j) * y(i);
+      }
+      for (int i = 0; i < NB; ++i) x[k](perm_[k][i]) = y(i);
     }
   }
 
-  /// Floating-point operations of one factorize() and one solve() for `blocks` blocks (leading terms).
-  static double factorFlops(int blocks) {
-    const double n = NB;
-    // LDL^T n^3/3, S^{-1} B^T with n right-hand sides 2 n^3, the product B_k t 2 n^3
-    return blocks * (n * n * n / 3 + 2 * n * n * n + 2 * n * n * n);
-  }
-  static double solveFlops(int blocks) {
-    const double n = NB;
-    // two products with c_k (2 n^2 each) and one LDL^T solve (2 n^2)
-    return blocks * 6 * n * n;
-  }
-
- private:
   // dense LDL^T with symmetric diagonal pivoting (largest remaining diagonal first, so that the huge
   // entries of active constraints are eliminated before the small ones they would swamp): P S P^T = L D L^T,
   // L unit lower in the strict lower part, D on the diagonal, the permutation in `perm`
@@ -133,29 +183,19 @@ class BlockTridiagonalLdlt {
         s(t, t) = d;
         ++perturbed_;
       }
+      // the trailing block in both triangles (the next swaps read rows and columns); column t becomes L
+      for (int j = t + 1; j < NB; ++j) {
+        const double ljd = s(t, j) / d;
+        for (int i = t + 1; i < NB; ++i) s(i, j) -= s(i, t) * ljd;
+      }
       for (int i = t + 1; i < NB; ++i) s(i, t) /= d;
-      for (int j = t + 1; j < NB; ++j) {
-        const double ljd = s(j, t) * d;
-        for (int i = j; i < NB; ++i) s(i, j) -= s(i, t) * ljd;
-      }
-      for (int j = t + 1; j < NB; ++j) {
-        for (int i = j + 1; i < NB; ++i) s(j, i) = s(i, j);
-      }
     }
     return true;
-  }
-  template <typename M>
-  static void ldlSolveInPlace(const Block& ldl, const Perm& perm, M* x) {
-    M y;
-    for (int i = 0; i < NB; ++i) y.row(i) = x->row(perm[i]);
-    ldl.template triangularView<Eigen::UnitLower>().solveInPlace(y);
-    for (int j = 0; j < NB; ++j) y.row(j) /= ldl(j, j);
-    ldl.transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(y);
-    for (int i = 0; i < NB; ++i) x->row(perm[i]) = y.row(i);
   }
 
   Blocks a_, b_, l_, c_;
   std::vector<Perm> perm_;
+  int coupled_ = NB;
   int perturbed_ = 0;
 };
 

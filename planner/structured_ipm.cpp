@@ -1,6 +1,7 @@
 #include "planner/structured_ipm.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -48,18 +49,36 @@ struct StructuredIpm<NX, NE>::Work {
   std::vector<double> ax, as, azl, azu, avl, avu;  // affine (predictor) direction
   typename Kkt::Vecs rhs, sol, res, corr, regd;
   Kkt kkt;
+  // where each callback entry lands in the KKT matrix, resolved once in setup() (the blocks never move):
+  // `a` the entry, `b` its mirror inside a diagonal block (nullptr: none), a == nullptr: not assembled
+  struct Target {
+    double* a = nullptr;
+    double* b = nullptr;
+  };
+  // a pair of Jacobian entries of one inequality row: sigma_r J_rp J_rq, `mult` 2 for a repeated column
+  struct Pair {
+    int ep, eq;
+    double mult;
+    Target t;
+  };
+  std::vector<Target> htgt, jtgt;      // (nh) Hessian entries; (nj) entries of equality rows
+  std::vector<Pair> pairs;
+  std::vector<int> pair_ptr;            // (m + 1) pairs of row r: pair_ptr[r] .. pair_ptr[r + 1] - 1
+  std::vector<double*> xdiag, ydiag;    // (n), (m) diagonal entry of a free variable / an equality's multiplier
+  std::vector<std::pair<double*, double>> fixed_diag;  // unused slots and fixed variables: a constant pivot
 
-  void addSym(int i, int j, double v) {
+  Target target(int i, int j) {
     const int bi = i / NB, bj = j / NB, si = i % NB, sj = j % NB;
-    if (bi == bj) {
-      kkt.diag(bi)(si, sj) += v;
-      if (si != sj) kkt.diag(bi)(sj, si) += v;
-    } else if (bi == bj + 1) {
-      kkt.sub(bj)(si, sj) += v;
-    } else {
-      kkt.sub(bi)(sj, si) += v;
-    }
+    if (bi == bj) return {&kkt.diag(bi)(si, sj), si != sj ? &kkt.diag(bi)(sj, si) : nullptr};
+    if (bi == bj + 1) return {&kkt.sub(bj)(si, sj), nullptr};
+    return {&kkt.sub(bi)(sj, si), nullptr};
   }
+  static void add(const Target& t, double v) {
+    *t.a += v;
+    if (t.b) *t.b += v;
+  }
+  double* flat(typename Kkt::Vecs& v) { return v[0].data(); }
+  static_assert(sizeof(Vec) == NB * sizeof(double), "KKT vectors are indexed as one flat array");
 };
 
 template <int NX, int NE>
@@ -83,10 +102,49 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   const int n = w.n, m = w.m, K = w.stages;
   w.kidx.assign(n, 0);
   w.used.assign(static_cast<size_t>(K) * NB, 0);
+  std::vector<int> vst(n), vsl(n);
   for (int i = 0; i < n; ++i) {
-    const int st = prog.varStage(i), sl = prog.varSlot(i);
-    if (st < 0 || st >= K || sl < 0 || sl >= NX) return fail("variable " + std::to_string(i) + " outside the stages");
-    w.kidx[i] = st * NB + sl;
+    vst[i] = prog.varStage(i);
+    vsl[i] = prog.varSlot(i);
+    if (vst[i] < 0 || vst[i] >= K || vsl[i] < 0 || vsl[i] >= NX) return fail("variable " + std::to_string(i) + " outside the stages");
+  }
+  w.nj = prog.jacobianNonzeros();
+  w.nh = prog.hessianNonzeros();
+  w.jrow.resize(w.nj);
+  w.jcol.resize(w.nj);
+  w.jval.resize(w.nj);
+  w.hrow.resize(w.nh);
+  w.hcol.resize(w.nh);
+  w.hval.resize(w.nh);
+  if (!prog.jacobianStructure(w.jrow.data(), w.jcol.data())) return fail("Jacobian structure callback failed");
+  if (!prog.hessianStructure(w.hrow.data(), w.hcol.data())) return fail("Hessian structure callback failed");
+  // the slots through which a stage couples to the previous one (variables in a row of the previous stage
+  // or in a Hessian entry with one of its variables) go first in the KKT block: the factorisation then
+  // carries only those rows of the sub-diagonal blocks
+  std::array<char, NX> coupled{};
+  for (int e = 0; e < w.nj; ++e) {
+    const int r = w.jrow[e], c = w.jcol[e];
+    if (r < 0 || r >= m || c < 0 || c >= n) return fail("Jacobian entry out of range");
+    if (vst[c] == prog.rowStage(r) + 1) coupled[vsl[c]] = 1;
+  }
+  for (int e = 0; e < w.nh; ++e) {
+    const int a = w.hrow[e], b = w.hcol[e];
+    if (a < 0 || a >= n || b < 0 || b >= n) return fail("Hessian entry out of range");
+    if (vst[a] != vst[b]) coupled[vst[a] > vst[b] ? vsl[a] : vsl[b]] = 1;
+  }
+  std::array<int, NX> slot_of{};
+  int nc = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int sl = 0; sl < NX; ++sl) {
+      if (coupled[sl] == (pass == 0)) slot_of[sl] = nc++;
+    }
+  }
+  nc = 0;
+  for (int sl = 0; sl < NX; ++sl) nc += coupled[sl];
+  w.kkt.setCoupledRows(nc);
+  for (int i = 0; i < n; ++i) {
+    const int st = vst[i], sl = vsl[i];
+    w.kidx[i] = st * NB + slot_of[sl];
     if (w.used[w.kidx[i]]) return fail("two variables share stage " + std::to_string(st) + " slot " + std::to_string(sl));
     w.used[w.kidx[i]] = 1;
   }
@@ -129,22 +187,11 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     w.has_gu[r] = w.gu[r] < kNoBound;
     w.ncomp += w.has_gl[r] + w.has_gu[r];
   }
-  w.nj = prog.jacobianNonzeros();
-  w.nh = prog.hessianNonzeros();
-  w.jrow.resize(w.nj);
-  w.jcol.resize(w.nj);
-  w.jval.resize(w.nj);
-  w.hrow.resize(w.nh);
-  w.hcol.resize(w.nh);
-  w.hval.resize(w.nh);
-  if (!prog.jacobianStructure(w.jrow.data(), w.jcol.data())) return fail("Jacobian structure callback failed");
-  if (!prog.hessianStructure(w.hrow.data(), w.hcol.data())) return fail("Hessian structure callback failed");
   // rows may only reach their own stage and the next; the Hessian only neighbouring stages
   w.row_ptr.assign(m + 1, 0);
   for (int e = 0; e < w.nj; ++e) {
     const int r = w.jrow[e], c = w.jcol[e];
-    if (r < 0 || r >= m || c < 0 || c >= n) return fail("Jacobian entry out of range");
-    const int d = prog.varStage(c) - prog.rowStage(r);
+    const int d = vst[c] - prog.rowStage(r);
     if (d < 0 || d > 1) return fail("row " + std::to_string(r) + " reaches beyond its stage and the next");
     ++w.row_ptr[r + 1];
   }
@@ -155,9 +202,7 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     for (int e = 0; e < w.nj; ++e) w.row_ent[fill[w.jrow[e]]++] = e;
   }
   for (int e = 0; e < w.nh; ++e) {
-    const int a = w.hrow[e], b = w.hcol[e];
-    if (a < 0 || a >= n || b < 0 || b >= n) return fail("Hessian entry out of range");
-    if (std::abs(prog.varStage(a) - prog.varStage(b)) > 1) return fail("Hessian couples stages that are not neighbours");
+    if (std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
   }
   for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
     v->assign(n, 0.0);
@@ -166,6 +211,56 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     v->assign(m, 0.0);
   w.kkt.resize(K);
   for (auto* v : {&w.rhs, &w.sol, &w.res, &w.corr, &w.regd}) v->assign(K, Work::Vec::Zero());
+  // the KKT targets of every entry
+  using Target = typename Work::Target;
+  w.fixed_diag.clear();
+  for (int b = 0; b < K * NB; ++b) {
+    if (!w.used[b]) w.fixed_diag.emplace_back(&w.kkt.diag(b / NB)(b % NB, b % NB), (b % NB) < NX ? 1.0 : -1.0);
+  }
+  w.xdiag.assign(n, nullptr);
+  for (int i = 0; i < n; ++i) {
+    const int I = w.kidx[i];
+    double* d = &w.kkt.diag(I / NB)(I % NB, I % NB);
+    if (w.fixed[i]) {
+      w.fixed_diag.emplace_back(d, 1.0);
+    } else {
+      w.xdiag[i] = d;
+    }
+  }
+  w.htgt.assign(w.nh, Target{});
+  for (int e = 0; e < w.nh; ++e) {
+    const int a = w.hrow[e], b = w.hcol[e];
+    if (!w.fixed[a] && !w.fixed[b]) w.htgt[e] = w.target(w.kidx[a], w.kidx[b]);
+  }
+  w.jtgt.assign(w.nj, Target{});
+  w.ydiag.assign(m, nullptr);
+  w.pairs.clear();
+  w.pair_ptr.assign(m + 1, 0);
+  for (int r = 0; r < m; ++r) {
+    const int p0 = w.row_ptr[r], p1 = w.row_ptr[r + 1];
+    if (w.eq[r]) {
+      const int Y = w.yidx[r];
+      w.ydiag[r] = &w.kkt.diag(Y / NB)(Y % NB, Y % NB);
+      for (int p = p0; p < p1; ++p) {
+        const int e = w.row_ent[p];
+        if (!w.fixed[w.jcol[e]]) w.jtgt[e] = w.target(Y, w.kidx[w.jcol[e]]);
+      }
+    } else if (w.has_gl[r] || w.has_gu[r]) {
+      for (int p = p0; p < p1; ++p) {
+        const int ep = w.row_ent[p];
+        if (w.fixed[w.jcol[ep]]) continue;
+        const int Ip = w.kidx[w.jcol[ep]];
+        w.pairs.push_back({ep, ep, 1.0, w.target(Ip, Ip)});
+        for (int qq = p + 1; qq < p1; ++qq) {
+          const int eq = w.row_ent[qq];
+          if (w.fixed[w.jcol[eq]]) continue;
+          const int Iq = w.kidx[w.jcol[eq]];
+          w.pairs.push_back({ep, eq, Ip == Iq ? 2.0 : 1.0, w.target(Ip, Iq)});
+        }
+      }
+    }
+    w.pair_ptr[r + 1] = static_cast<int>(w.pairs.size());
+  }
   return true;
 }
 
@@ -229,15 +324,52 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     w.y[r] = w.vl[r] - w.vu[r];
   }
   if (warm) {
-    // keep every complementarity product away from zero, so that the barrier can still move the point
-    auto raise = [&](double t, double* z) { *z = std::max(*z, s_.warm_mu / t); };
+    // keep every complementarity product at warm_mu or above, so that the barrier can still move the point:
+    // of a bound's slack and multiplier the larger stays and the smaller rises (both to sqrt(warm_mu) when
+    // both are small), so that neither residual moves by more than that smaller one. Raising the multiplier
+    // of an active bound instead (slack pushed to warm_push) put 0.1 into the dual residual on P2.
+    const double mu_w = s_.warm_mu, sq = std::sqrt(mu_w);
+    auto centre = [&](double* t, double* z) {
+      if (*t * *z >= mu_w) return;
+      if (*z >= sq) {
+        *t = mu_w / *z;
+      } else if (*t >= sq) {
+        *z = mu_w / *t;
+      } else {
+        *t = std::max(*t, sq);
+        *z = std::max(*z, sq);
+      }
+    };
     for (int i = 0; i < n; ++i) {
-      if (w.has_xl[i]) raise(w.x[i] - w.xl[i], &w.zl[i]);
-      if (w.has_xu[i]) raise(w.xu[i] - w.x[i], &w.zu[i]);
+      if (w.fixed[i]) continue;
+      double t;
+      if (w.has_xl[i]) {
+        t = w.x[i] - w.xl[i];
+        centre(&t, &w.zl[i]);
+        w.x[i] = w.xl[i] + t;
+      }
+      if (w.has_xu[i]) {
+        t = w.xu[i] - w.x[i];
+        centre(&t, &w.zu[i]);
+        w.x[i] = w.xu[i] - t;
+      }
+      w.x[i] = interior(w.x[i], w.xl[i], w.xu[i], w.has_xl[i], w.has_xu[i]);
     }
     for (int r = 0; r < m; ++r) {
-      if (w.has_gl[r]) raise(w.s[r] - w.gl[r], &w.vl[r]);
-      if (w.has_gu[r]) raise(w.gu[r] - w.s[r], &w.vu[r]);
+      if (w.eq[r]) continue;
+      double t;
+      if (w.has_gl[r]) {
+        t = w.s[r] - w.gl[r];
+        centre(&t, &w.vl[r]);
+        w.s[r] = w.gl[r] + t;
+      }
+      if (w.has_gu[r]) {
+        t = w.gu[r] - w.s[r];
+        centre(&t, &w.vu[r]);
+        w.s[r] = w.gu[r] - t;
+      }
+      w.s[r] = interior(w.s[r], w.gl[r], w.gu[r], w.has_gl[r], w.has_gu[r]);
+      w.y[r] = w.vl[r] - w.vu[r];
     }
   }
 
@@ -403,54 +535,32 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     bool factored = false;
     for (int attempt = 0; attempt < 8 && !factored; ++attempt) {
       w.kkt.setZero();
-      for (int k = 0; k < K; ++k) w.regd[k].setZero();
-      for (int b = 0; b < K * NB; ++b) {
-        if (!w.used[b]) w.kkt.diag(b / NB)(b % NB, b % NB) = (b % NB) < NX ? 1.0 : -1.0;
-      }
+      double* regd = w.flat(w.regd);
+      std::fill(regd, regd + K * NB, 0.0);
+      for (const auto& [ptr, v] : w.fixed_diag) *ptr = v;
       for (int i = 0; i < n; ++i) {
-        const int I = w.kidx[i];
-        if (w.fixed[i]) {
-          w.kkt.diag(I / NB)(I % NB, I % NB) = 1;
-        } else {
-          w.kkt.diag(I / NB)(I % NB, I % NB) += w.sigx[i] + reg_p;
-          w.regd[I / NB](I % NB) = reg_p;
-        }
+        if (!w.xdiag[i]) continue;
+        *w.xdiag[i] += w.sigx[i] + reg_p;
+        regd[w.kidx[i]] = reg_p;
       }
       for (int e = 0; e < w.nh; ++e) {
-        const int a = w.hrow[e], b = w.hcol[e];
-        if (w.fixed[a] || w.fixed[b] || w.hval[e] == 0) continue;
-        w.addSym(w.kidx[a], w.kidx[b], w.hval[e]);
+        if (w.htgt[e].a) Work::add(w.htgt[e], w.hval[e]);
       }
       for (int r = 0; r < m; ++r) {
-        const int p0 = w.row_ptr[r], p1 = w.row_ptr[r + 1];
         if (w.eq[r]) {
-          const int Y = w.yidx[r];
-          w.kkt.diag(Y / NB)(Y % NB, Y % NB) -= reg_d;
-          w.regd[Y / NB](Y % NB) = -reg_d;
-          for (int p = p0; p < p1; ++p) {
+          *w.ydiag[r] -= reg_d;
+          regd[w.yidx[r]] = -reg_d;
+          for (int p = w.row_ptr[r]; p < w.row_ptr[r + 1]; ++p) {
             const int e = w.row_ent[p];
-            if (!w.fixed[w.jcol[e]]) w.addSym(Y, w.kidx[w.jcol[e]], w.jval[e]);
+            if (w.jtgt[e].a) Work::add(w.jtgt[e], w.jval[e]);
           }
           continue;
         }
         const double sg = w.sigs[r];
         if (sg == 0) continue;
-        for (int p = p0; p < p1; ++p) {
-          const int ep = w.row_ent[p];
-          if (w.fixed[w.jcol[ep]]) continue;
-          const int Ip = w.kidx[w.jcol[ep]];
-          w.addSym(Ip, Ip, sg * w.jval[ep] * w.jval[ep]);
-          for (int qq = p + 1; qq < p1; ++qq) {
-            const int eq = w.row_ent[qq];
-            if (w.fixed[w.jcol[eq]]) continue;
-            const int Iq = w.kidx[w.jcol[eq]];
-            const double v = sg * w.jval[ep] * w.jval[eq];
-            if (Ip == Iq) {
-              w.addSym(Ip, Ip, 2 * v);
-            } else {
-              w.addSym(Ip, Iq, v);
-            }
-          }
+        for (int p = w.pair_ptr[r]; p < w.pair_ptr[r + 1]; ++p) {
+          const auto& pr = w.pairs[p];
+          Work::add(pr.t, sg * pr.mult * w.jval[pr.ep] * w.jval[pr.eq]);
         }
       }
       auto t1 = clock::now();
@@ -482,13 +592,13 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     }
 
     // ---- one direction for given complementarity right-hand sides (cl, cu, cvl, cvu)
-    auto direction = [&]() {
+    auto direction = [&](bool refine) {
       auto ts = clock::now();
-      for (int k = 0; k < K; ++k) w.rhs[k].setZero();
+      double* rhs = w.flat(w.rhs);
+      std::fill(rhs, rhs + K * NB, 0.0);
       for (int r = 0; r < m; ++r) {
         if (w.eq[r]) {
-          const int Y = w.yidx[r];
-          w.rhs[Y / NB](Y % NB) = -w.rp[r];
+          rhs[w.yidx[r]] = -w.rp[r];
           continue;
         }
         double qr = -w.rs[r];
@@ -501,35 +611,49 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         double v = -w.rx[i];
         if (w.has_xl[i]) v -= w.cl[i] / w.sxl[i];
         if (w.has_xu[i]) v += w.cu[i] / w.sxu[i];
-        const int I = w.kidx[i];
-        w.rhs[I / NB](I % NB) += v;
+        rhs[w.kidx[i]] += v;
       }
       for (int e = 0; e < w.nj; ++e) {
         const int r = w.jrow[e], c = w.jcol[e];
         if (w.eq[r] || w.fixed[c]) continue;
-        const int I = w.kidx[c];
-        w.rhs[I / NB](I % NB) += w.jval[e] * (w.q[r] - w.sigs[r] * w.rp[r]);
+        rhs[w.kidx[c]] += w.jval[e] * (w.q[r] - w.sigs[r] * w.rp[r]);
       }
       for (int k = 0; k < K; ++k) w.sol[k] = w.rhs[k];
       w.kkt.solve(w.sol.data());
-      // iterative refinement against the matrix without its static regularisation
-      for (int rf = 0; rf < s_.refinement_steps; ++rf) {
+      ++timing_.solves;
+      // iterative refinement against the matrix without its static regularisation, while the residual is
+      // not yet small against the right-hand side (the predictor only steers the centring: none)
+      double rhs_norm = 0;
+      for (int k = 0; k < K; ++k) rhs_norm = std::max(rhs_norm, w.rhs[k].template lpNorm<Eigen::Infinity>());
+      for (int rf = 0; refine && rf < s_.refinement_steps; ++rf) {
         w.kkt.multiply(w.sol.data(), w.res.data());
+        double res_norm = 0;
         for (int k = 0; k < K; ++k) {
           w.corr[k] = w.rhs[k] - w.res[k] + w.regd[k].cwiseProduct(w.sol[k]);
+          res_norm = std::max(res_norm, w.corr[k].template lpNorm<Eigen::Infinity>());
         }
+        if (res_norm <= s_.refinement_tol * rhs_norm) break;
         w.kkt.solve(w.corr.data());
+        ++timing_.solves;
         for (int k = 0; k < K; ++k) w.sol[k] += w.corr[k];
       }
-      for (int i = 0; i < n; ++i) w.dx[i] = w.fixed[i] ? 0 : w.sol[w.kidx[i] / NB](w.kidx[i] % NB);
-      for (int r = 0; r < m; ++r) w.ds[r] = w.eq[r] ? 0 : w.rp[r];
-      for (int e = 0; e < w.nj; ++e) {
-        const int r = w.jrow[e];
-        if (!w.eq[r]) w.ds[r] += w.jval[e] * w.dx[w.jcol[e]];
+      const double* sol = w.flat(w.sol);
+      for (int i = 0; i < n; ++i) w.dx[i] = w.fixed[i] ? 0 : sol[w.kidx[i]];
+      // row by row: one accumulator per row instead of a store-to-load chain through ds
+      for (int r = 0; r < m; ++r) {
+        double acc = 0;
+        if (!w.eq[r]) {
+          acc = w.rp[r];
+          for (int p = w.row_ptr[r]; p < w.row_ptr[r + 1]; ++p) {
+            const int e = w.row_ent[p];
+            acc += w.jval[e] * w.dx[w.jcol[e]];
+          }
+        }
+        w.ds[r] = acc;
       }
       for (int r = 0; r < m; ++r) {
         if (w.eq[r]) {
-          w.dy[r] = -w.sol[w.yidx[r] / NB](w.yidx[r] % NB);
+          w.dy[r] = -sol[w.yidx[r]];
           w.dvl[r] = w.dvu[r] = 0;
           continue;
         }
@@ -578,7 +702,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] : 0;
       w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
     }
-    direction();
+    direction(false);
     double ap = 1, ad = 1;
     stepLengths(1.0, &ap, &ad);
     double mu_aff = 0;
@@ -603,7 +727,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       if (w.has_gl[r]) w.cvl[r] += w.ds[r] * w.dvl[r] - target;
       if (w.has_gu[r]) w.cvu[r] += -w.ds[r] * w.dvu[r] - target;
     }
-    direction();
+    direction(true);
     // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
     const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
     stepLengths(tau, &ap, &ad);

@@ -48,11 +48,13 @@ struct StructuredIpmSettings {
   double feas_tol = 1e-10;     // absolute violation of the rows (and of g(x) = slack)
   double acceptable_factor = 1e3;  // at the iteration limit, within factor x the tolerances: inaccurate
   double bound_push = 1e-2;    // cold start: distance into the bounds, relative to max(1, |bound|)
-  double warm_push = 1e-6;     // warm start: the same, for the previous solution
-  double warm_mu = 1e-7;       // warm start: complementarity products raised to at least this
+  double warm_push = 1e-9;     // warm start: the same, for the previous solution
+  double warm_mu = 1e-9;       // warm start: complementarity products raised to at least this (the smaller
+                               // of slack and multiplier rises); 1e-7 .. 1e-9 measured alike on P2
   double reg_primal = 1e-11;   // static regularisation of the primal block of the KKT matrix
   double reg_dual = 1e-11;     // and of the equality rows' block (quasi-definite)
-  int refinement_steps = 2;    // iterative refinement against the unregularised KKT matrix
+  int refinement_steps = 2;    // iterative refinement against the unregularised KKT matrix, at most
+  double refinement_tol = 1e-10;  // refinement stops once the residual is below this times the right-hand side
   double infeasible_dual = 1e8;  // multipliers beyond this (relative) trigger the infeasibility test
 };
 
@@ -79,6 +81,7 @@ struct StructuredIpmResult {
 struct StructuredIpmTiming {
   double factor_s = 0, solve_s = 0, assemble_s = 0, eval_s = 0;
   int factorizations = 0;
+  int solves = 0;              // block-tridiagonal solves (directions and refinement steps)
 };
 
 /// Mehrotra predictor-corrector for StageProgram with up to NX variables and NE equality rows per stage.
