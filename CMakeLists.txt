@@ -83,6 +83,9 @@ add_subdirectory(eval)
 add_subdirectory(app)
 add_subdirectory(examples/c_controller)  # the example controller plugin (docs/simulator.md)
 
+if(TILTWING_BUILD_TESTS OR TILTWING_BUILD_BENCH)
+  add_subdirectory(tests/support)  # shared by the solver comparisons of tests/planner and bench
+endif()
 if(TILTWING_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

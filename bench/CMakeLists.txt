@@ -12,7 +12,7 @@ target_compile_definitions(sim_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOUR
 
 # planner: Algorithm 1's stage times for N = 250 ... 8000 (the scaling table of the planner issue)
 add_executable(planner_bench planner_bench.cpp)
-target_link_libraries(planner_bench PRIVATE tiltwing_app)
+target_link_libraries(planner_bench PRIVATE tiltwing_app tiltwing_scenario_support)
 target_compile_definitions(planner_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # batch: Monte Carlo samples per second on 1 and 2 threads (tiltwing batch's thread pool)
@@ -27,5 +27,5 @@ target_link_libraries(speed_profile_bench PRIVATE tiltwing_planner)
 # P2: IPOPT against the structured interior point on a scenario's own programs, and where the structured
 # solver's time per iteration goes
 add_executable(tube_solver_bench tube_solver_bench.cpp)
-target_link_libraries(tube_solver_bench PRIVATE tiltwing_app PkgConfig::IPOPT)
+target_link_libraries(tube_solver_bench PRIVATE tiltwing_app tiltwing_scenario_support PkgConfig::IPOPT)
 target_compile_definitions(tube_solver_bench PRIVATE TILTWING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

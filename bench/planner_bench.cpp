@@ -1,14 +1,13 @@
 // Planner scaling: Algorithm 1 on paper_forward.yaml's settings for N = 250 ... 8000 uniform steps (plus
 // graded points). Prints, per N, the mesh size and the wall time of P1, the DC table, each P2 iteration
 // and the whole run, and the ratio of each to N = 1000, in one process so the ratios share the machine's
-// load. First P1 alone, IPOPT against the structured interior point on the same graded meshes.
+// load. First P1 alone, IPOPT against the structured interior point on the same graded meshes; then whole plans
+// with the scenario's solvers against plans with P1 and P2 both by the structured interior point.
 // Usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R] [--p1-only]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
 #include <string>
 #include <random>
 #include <vector>
@@ -20,6 +19,8 @@
 #include "planner/planner.h"
 #include "planner/planner_steps.h"
 #include "sim/aircraft_loader.h"
+#include "tests/support/bench_args.h"
+#include "tests/support/meshed_scenario.h"
 
 namespace {
 
@@ -97,26 +98,21 @@ void kktMicroBenchmark() {
 
 // P1 on Algorithm 1's graded mesh from N uniform steps (the scenario's own w_t and tol), by IPOPT and by the
 // structured interior point, best of `repeat` each, with the ratio and the agreement of the optima
-void p1Comparison(const tiltwing::Scenario& sc, const tiltwing::AircraftParams& params, const tiltwing::Path& path,
-                  const std::vector<long>& sizes, int repeat) {
+void p1Comparison(const tiltwing::Scenario& sc, const tiltwing::AircraftParams& params, const std::vector<long>& sizes,
+                  int repeat) {
   using namespace tiltwing;
   std::printf("\nP1 alone, IPOPT against the structured interior point (same mesh, same tol %g, best of %d):\n",
               sc.planner.p1.tol, repeat);
   std::printf("%6s %7s %10s %5s %10s %5s %8s %10s %10s\n", "N", "points", "IPOPT [s]", "its", "struct [s]", "its",
               "ratio", "d obj", "max dV/V");
   for (long n : sizes) {
-    PlannerSettings s = sc.planner;
-    s.mesh.steps = n;
-    s.mesh.step_m = 0;
-    const PlannerContext c{params, sc.boundary, s, {}};
-    PlanResult res;
-    const long steps = checkPlannerInputs(c, path);
-    const auto dc = buildDcSplit(c, &res);
-    MeshedP1 m;
-    if (!dc || !solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) {
-      std::printf("%6ld  P1 failed: %s\n", n, res.diagnosis.c_str());
+    MeshedScenario ms;
+    if (!meshScenario(sc, n, &ms)) {
+      std::printf("%6ld  P1 failed: %s\n", n, ms.res.diagnosis.c_str());
       continue;
     }
+    const PlannerSettings& s = ms.settings;
+    const MeshedP1& m = ms.p1;
     const Reference ref{m.ps.gamma, m.ps.gamma_rate};
     SpeedProfileResult out[2];
     double best[2] = {1e300, 1e300};
@@ -147,32 +143,18 @@ void p1Comparison(const tiltwing::Scenario& sc, const tiltwing::AircraftParams& 
 
 int main(int argc, char** argv) {
   using namespace tiltwing;
-  std::string file = std::string(TILTWING_SOURCE_DIR) + "/scenarios/paper_forward.yaml";
-  std::vector<long> sizes = {250, 500, 1000, 2000, 4000, 8000};
-  int repeat = 1;
-  bool p1_only = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--sizes" && i + 1 < argc) {
-      sizes.clear();
-      std::stringstream ss(argv[++i]);
-      for (std::string tok; std::getline(ss, tok, ',');) sizes.push_back(std::stol(tok));
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--p1-only") {
-      p1_only = true;
-    } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R] [--p1-only]\n");
-      return 2;
-    } else {
-      file = a;
-    }
-  }
-  const Scenario sc = loadScenario(file);
+  BenchArgs args;
+  if (!args.parse(argc, argv, {"sizes", "repeat"}, {"p1-only"},
+                  "planner_bench [SCENARIO] [--sizes 250,500,...] [--repeat R] [--p1-only]"))
+    return 2;
+  const std::vector<long> sizes = args.numbers("sizes", {250, 500, 1000, 2000, 4000, 8000});
+  const int repeat = std::max(1L, args.number("repeat", 1));
+  const bool p1_only = args.flag("p1-only");
+  const Scenario sc = loadScenario(args.scenario());
   const AircraftParams params = loadAircraftParams(sc.aircraft);
   const Path path(sc.path);
   std::printf("planner_bench: %s, %d repeat(s) per size (best of), wall times in seconds\n", sc.name.c_str(), repeat);
-  p1Comparison(sc, params, path, sizes, std::max(repeat, 3));
+  p1Comparison(sc, params, sizes, std::max(repeat, 3));
   if (p1_only) return 0;
   kktMicroBenchmark();
   std::vector<Row> rows, rows_ipopt;
@@ -184,6 +166,8 @@ int main(int argc, char** argv) {
       s.mesh.steps = n;
       s.mesh.step_m = 0;
       s.tube.solver = solver == 0 ? TubeSolver::Ipopt : TubeSolver::Structured;
+      // the fast planner: P1 by the structured solver too (the IPOPT runs keep the scenario's P1)
+      if (solver == 1) s.p1.solver = SpeedProfileSettings::Solver::Structured;
       // the IPOPT runs go on into the refinement with forward.yaml's settings (the defaults), timed apart
       s.refine = RefineSettings();
       s.refine.enabled = solver == 0;
@@ -209,7 +193,8 @@ int main(int argc, char** argv) {
    }
   }
   // IPOPT against the structured solver, side by side
-  std::printf("\nP2 per iteration, IPOPT against the structured interior point (same run, same settings):\n");
+  std::printf("\nP2 per iteration, IPOPT against the structured interior point (same run, same settings; the structured "
+              "plans solve P1 with it too):\n");
   std::printf("%6s %10s %6s %10s %6s %8s %10s %10s\n", "N", "IPOPT [s]", "its", "struct [s]", "its", "ratio",
               "plan IPOPT", "plan struct");
   for (size_t i = 0; i < rows.size() && i < rows_ipopt.size(); ++i) {

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -18,7 +17,8 @@
 #include "planner/tnlp_stage_program.h"
 #include "planner/tube_nlp.h"
 #include "planner/tube_program.h"
-#include "sim/aircraft_loader.h"
+#include "tests/support/bench_args.h"
+#include "tests/support/meshed_scenario.h"
 
 namespace {
 
@@ -30,39 +30,23 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   using namespace tiltwing;
-  std::string file = std::string(TILTWING_SOURCE_DIR) + "/scenarios/paper_forward.yaml";
-  long steps = 1000;
-  int inners = 2, repeat = 3;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--steps" && i + 1 < argc) {
-      steps = std::atol(argv[++i]);
-    } else if (a == "--inner" && i + 1 < argc) {
-      inners = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a.rfind("--", 0) == 0) {
-      std::fprintf(stderr, "usage: tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R]\n");
-      return 2;
-    } else {
-      file = a;
-    }
-  }
-  const Scenario sc = loadScenario(file);
-  const AircraftParams params = loadAircraftParams(sc.aircraft);
-  const Path path(sc.path);
-  PlannerSettings s = sc.planner;
-  s.mesh.steps = steps;
-  s.mesh.step_m = 0;
-  const PlannerContext c{params, sc.boundary, s, {}};
-  PlanResult res;
-  const long n = checkPlannerInputs(c, path);
-  const auto dc = buildDcSplit(c, &res);
-  MeshedP1 m;
-  if (!solveP1OnGradedMesh(c, path, *dc, n, &m, &res)) {
-    std::printf("P1 failed: %s\n", res.diagnosis.c_str());
+  BenchArgs args;
+  if (!args.parse(argc, argv, {"steps", "inner", "repeat"}, {},
+                  "tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R]"))
+    return 2;
+  const int inners = std::max(1L, args.number("inner", 2)), repeat = std::max(1L, args.number("repeat", 3));
+  MeshedScenario ms;
+  if (!meshScenario(loadScenario(args.scenario()), args.number("steps", 1000), &ms)) {
+    std::printf("P1 failed: %s\n", ms.res.diagnosis.c_str());
     return 1;
   }
+  const Scenario& sc = ms.scenario;
+  const AircraftParams& params = ms.params;
+  const PlannerSettings& s = ms.settings;
+  const PlannerContext c = ms.context();
+  const DcDecomposition* dc = ms.dc.get();
+  const MeshedP1& m = ms.p1;
+  PlanResult& res = ms.res;
   const Reference ref{m.ps.gamma, m.ps.gamma_rate};
   Guess guess;
   guess.energy = m.p1.energy;
@@ -149,9 +133,9 @@ int main(int argc, char** argv) {
   }
   const double per = 1e3 / std::max(1, its);
   std::printf("\nstructured, first program cold, best of %d: %d iterations, %.4f s, per iteration [ms]: total %.3f = "
-              "evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves %.3f + rest %.3f\n",
+              "evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves %.3f (%d) + rest %.3f\n",
               repeat, its, best, best * per, bt.eval_s * per, bt.assemble_s * per, bt.factor_s * per,
-              bt.factorizations, bt.solve_s * per,
+              bt.factorizations, bt.solve_s * per, bt.solves,
               (best - bt.eval_s - bt.assemble_s - bt.factor_s - bt.solve_s) * per);
   return 0;
 }

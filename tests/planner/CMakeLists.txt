@@ -9,8 +9,9 @@ add_executable(planner_tests
   structured_ipm_test.cpp
 )
 # IPOPT headers: speed_profile_test checks the TNLP callbacks directly
-# eval: the structured solver's comparison reads the shipped scenarios
-target_link_libraries(planner_tests PRIVATE tiltwing_planner tiltwing_sim tiltwing_eval GTest::gtest_main PkgConfig::IPOPT)
+# eval: the structured solver's comparison reads the shipped scenarios (tests/support/meshed_scenario.h)
+target_link_libraries(planner_tests PRIVATE tiltwing_planner tiltwing_sim tiltwing_eval tiltwing_scenario_support GTest::gtest_main
+                      PkgConfig::IPOPT)
 # CSDP: the independent SDP solver that checks the closed-form DC split (tests only)
 find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
 find_library(CSDP_LIBRARY sdp REQUIRED)

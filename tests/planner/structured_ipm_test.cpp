@@ -21,6 +21,7 @@
 #include "planner/speed_profile_internal.h"
 #include "planner/tube_program.h"
 #include "sim/aircraft_loader.h"
+#include "tests/support/meshed_scenario.h"
 
 namespace tiltwing {
 namespace {
@@ -218,18 +219,14 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
   int compared = 0;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
-    const Scenario sc = loadScenario(file);
-    const AircraftParams p = loadAircraftParams(sc.aircraft);
-    const Path path(sc.path);
-    PlannerSettings s = sc.planner;
-    s.mesh.steps = 100;
-    s.mesh.step_m = 0;
-    const PlannerContext c{p, sc.boundary, s, {}};
-    PlanResult res;
-    const long steps = checkPlannerInputs(c, path);
-    const auto dc = buildDcSplit(c, &res);
-    MeshedP1 m;
-    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(file), 100, &ms)) << ms.res.diagnosis;
+    const AircraftParams& p = ms.params;
+    const PlannerSettings& s = ms.settings;
+    const PlannerContext c = ms.context();
+    const DcDecomposition* dc = ms.dc.get();
+    const MeshedP1& m = ms.p1;
+    PlanResult& res = ms.res;
     const Reference ref{m.ps.gamma, m.ps.gamma_rate};
     Guess guess;
     guess.energy = m.p1.energy;
@@ -301,19 +298,12 @@ TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
   int compared = 0, its_a = 0, its_b = 0;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
-    const Scenario sc = loadScenario(file);
-    const AircraftParams p = loadAircraftParams(sc.aircraft);
-    const Path path(sc.path);
-    PlannerSettings s = sc.planner;
-    s.mesh.steps = 200;
-    s.mesh.step_m = 0;
-    const PlannerContext c{p, sc.boundary, s, {}};
-    PlanResult res;
-    const long steps = checkPlannerInputs(c, path);
-    const auto dc = buildDcSplit(c, &res);
-    MeshedP1 m;
-    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
-    PlannerSettings sa = s, sb = s;
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(file), 200, &ms)) << ms.res.diagnosis;
+    const AircraftParams& p = ms.params;
+    const Scenario& sc = ms.scenario;
+    const MeshedP1& m = ms.p1;
+    PlannerSettings sa = ms.settings, sb = ms.settings;
     sa.p1.solver = SpeedProfileSettings::Solver::Ipopt;
     sa.p1.tol = 1e-12;  // the reference, converged more tightly than the comparison
     sb.p1.solver = SpeedProfileSettings::Solver::Structured;

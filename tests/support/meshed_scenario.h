@@ -1,0 +1,31 @@
+// A shipped scenario set up as Algorithm 1 begins: its aircraft, path and settings at N uniform steps,
+// the DC split and P1 on the graded mesh. The solver comparisons (tests and benchmarks) start from here.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "eval/scenario.h"
+#include "planner/planner_steps.h"
+
+namespace tiltwing {
+
+/// A scenario with P1 solved on Algorithm 1's graded mesh; `context()` refers into it (do not move it).
+struct MeshedScenario {
+  Scenario scenario;
+  AircraftParams params;
+  std::unique_ptr<Path> path;
+  PlannerSettings settings;             // the scenario's, with mesh.steps = N and no fixed step length
+  std::unique_ptr<DcDecomposition> dc;
+  MeshedP1 p1;
+  PlanResult res;                       // what the steps recorded; the diagnosis when P1 failed
+
+  /// The planner steps' view of it.
+  PlannerContext context() const { return {params, scenario.boundary, settings, {}}; }
+};
+
+/// Loads the aircraft and path of `sc`, meshes it at `steps` uniform steps and solves P1 there; false
+/// (out->res.diagnosis says why) when P1 is not usable.
+bool meshScenario(const Scenario& sc, long steps, MeshedScenario* out);
+
+}  // namespace tiltwing
