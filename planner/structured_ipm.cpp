@@ -44,7 +44,7 @@ struct StructuredIpm<NX, NE>::Work {
   // residuals and evaluations
   std::vector<double> grad, g, rx, rs, rp, lam;
   // condensation and directions
-  std::vector<double> sigx, sigs, q, cl, cu, cvl, cvu;
+  std::vector<double> sigx, sigs, q, cl, cu, cvl, cvu, isxl, isxu, issl, issu;
   std::vector<double> dx, ds, dy, dzl, dzu, dvl, dvu;
   std::vector<double> ax, as, azl, azu, avl, avu;  // affine (predictor) direction
   typename Kkt::Vecs rhs, sol, res, corr, regd;
@@ -55,15 +55,12 @@ struct StructuredIpm<NX, NE>::Work {
     double* a = nullptr;
     double* b = nullptr;
   };
-  // a pair of Jacobian entries of one inequality row: sigma_r J_rp J_rq, `mult` 2 for a repeated column
-  struct Pair {
-    int ep, eq;
-    double mult;
-    Target t;
-  };
   std::vector<Target> htgt, jtgt;      // (nh) Hessian entries; (nj) entries of equality rows
-  std::vector<Pair> pairs;
-  std::vector<int> pair_ptr;            // (m + 1) pairs of row r: pair_ptr[r] .. pair_ptr[r + 1] - 1
+  // an inequality row's entries in free columns, free_ent[free_ptr[r] ..], and the targets of
+  // sigma_r J_rp J_rq for p <= q in that order (a repeated column mirrors onto itself: twice the value)
+  std::vector<int> free_ent, free_ptr;  // free_ptr: (m + 1)
+  std::vector<Target> pairs;
+  std::vector<int> pair_ptr;            // (m + 1)
   std::vector<double*> xdiag, ydiag;    // (n), (m) diagonal entry of a free variable / an equality's multiplier
   std::vector<std::pair<double*, double>> fixed_diag;  // unused slots and fixed variables: a constant pivot
 
@@ -204,9 +201,9 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   for (int e = 0; e < w.nh; ++e) {
     if (std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
   }
-  for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
+  for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.isxl, &w.isxu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
     v->assign(n, 0.0);
-  for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.cvl, &w.cvu, &w.ds, &w.dy,
+  for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.issl, &w.issu, &w.cvl, &w.cvu, &w.ds, &w.dy,
                   &w.dvl, &w.dvu, &w.as, &w.avl, &w.avu})
     v->assign(m, 0.0);
   w.kkt.resize(K);
@@ -236,6 +233,8 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.ydiag.assign(m, nullptr);
   w.pairs.clear();
   w.pair_ptr.assign(m + 1, 0);
+  w.free_ent.clear();
+  w.free_ptr.assign(m + 1, 0);
   for (int r = 0; r < m; ++r) {
     const int p0 = w.row_ptr[r], p1 = w.row_ptr[r + 1];
     if (w.eq[r]) {
@@ -245,20 +244,22 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
         const int e = w.row_ent[p];
         if (!w.fixed[w.jcol[e]]) w.jtgt[e] = w.target(Y, w.kidx[w.jcol[e]]);
       }
-    } else if (w.has_gl[r] || w.has_gu[r]) {
+    } else {
+      const int f0 = static_cast<int>(w.free_ent.size());
       for (int p = p0; p < p1; ++p) {
-        const int ep = w.row_ent[p];
-        if (w.fixed[w.jcol[ep]]) continue;
-        const int Ip = w.kidx[w.jcol[ep]];
-        w.pairs.push_back({ep, ep, 1.0, w.target(Ip, Ip)});
-        for (int qq = p + 1; qq < p1; ++qq) {
-          const int eq = w.row_ent[qq];
-          if (w.fixed[w.jcol[eq]]) continue;
-          const int Iq = w.kidx[w.jcol[eq]];
-          w.pairs.push_back({ep, eq, Ip == Iq ? 2.0 : 1.0, w.target(Ip, Iq)});
+        if (!w.fixed[w.jcol[w.row_ent[p]]]) w.free_ent.push_back(w.row_ent[p]);
+      }
+      const int f1 = static_cast<int>(w.free_ent.size());
+      for (int p = f0; p < f1; ++p) {
+        const int Ip = w.kidx[w.jcol[w.free_ent[p]]];
+        w.pairs.push_back(w.target(Ip, Ip));
+        for (int qq = p + 1; qq < f1; ++qq) {
+          const int Iq = w.kidx[w.jcol[w.free_ent[qq]]];
+          w.pairs.push_back(Ip == Iq ? Target{w.target(Ip, Ip).a, w.target(Ip, Ip).a} : w.target(Ip, Iq));
         }
       }
     }
+    w.free_ptr[r + 1] = static_cast<int>(w.free_ent.size());
     w.pair_ptr[r + 1] = static_cast<int>(w.pairs.size());
   }
   return true;
@@ -522,14 +523,19 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     t0 = clock::now();
     for (int i = 0; i < n; ++i) {
       double sg = 0;
-      if (w.has_xl[i]) sg += w.zl[i] / w.sxl[i];
-      if (w.has_xu[i]) sg += w.zu[i] / w.sxu[i];
+      // the reciprocal slacks, for both directions' multiplications
+      w.isxl[i] = w.has_xl[i] ? 1 / w.sxl[i] : 0;
+      w.isxu[i] = w.has_xu[i] ? 1 / w.sxu[i] : 0;
+      if (w.has_xl[i]) sg += w.zl[i] * w.isxl[i];
+      if (w.has_xu[i]) sg += w.zu[i] * w.isxu[i];
       w.sigx[i] = sg;
     }
     for (int r = 0; r < m; ++r) {
       double sg = 0;
-      if (w.has_gl[r]) sg += w.vl[r] / w.ssl[r];
-      if (w.has_gu[r]) sg += w.vu[r] / w.ssu[r];
+      w.issl[r] = w.has_gl[r] ? 1 / w.ssl[r] : 0;
+      w.issu[r] = w.has_gu[r] ? 1 / w.ssu[r] : 0;
+      if (w.has_gl[r]) sg += w.vl[r] * w.issl[r];
+      if (w.has_gu[r]) sg += w.vu[r] * w.issu[r];
       w.sigs[r] = sg;
     }
     bool factored = false;
@@ -558,9 +564,11 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         }
         const double sg = w.sigs[r];
         if (sg == 0) continue;
-        for (int p = w.pair_ptr[r]; p < w.pair_ptr[r + 1]; ++p) {
-          const auto& pr = w.pairs[p];
-          Work::add(pr.t, sg * pr.mult * w.jval[pr.ep] * w.jval[pr.eq]);
+        const typename Work::Target* t = &w.pairs[w.pair_ptr[r]];
+        const int f0 = w.free_ptr[r], f1 = w.free_ptr[r + 1];
+        for (int p = f0; p < f1; ++p) {
+          const double jp = sg * w.jval[w.free_ent[p]];
+          for (int qq = p; qq < f1; ++qq) Work::add(*t++, jp * w.jval[w.free_ent[qq]]);
         }
       }
       auto t1 = clock::now();
@@ -602,21 +610,24 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
           continue;
         }
         double qr = -w.rs[r];
-        if (w.has_gl[r]) qr -= w.cvl[r] / w.ssl[r];
-        if (w.has_gu[r]) qr += w.cvu[r] / w.ssu[r];
+        if (w.has_gl[r]) qr -= w.cvl[r] * w.issl[r];
+        if (w.has_gu[r]) qr += w.cvu[r] * w.issu[r];
         w.q[r] = qr;
       }
       for (int i = 0; i < n; ++i) {
         if (w.fixed[i]) continue;
         double v = -w.rx[i];
-        if (w.has_xl[i]) v -= w.cl[i] / w.sxl[i];
-        if (w.has_xu[i]) v += w.cu[i] / w.sxu[i];
+        if (w.has_xl[i]) v -= w.cl[i] * w.isxl[i];
+        if (w.has_xu[i]) v += w.cu[i] * w.isxu[i];
         rhs[w.kidx[i]] += v;
       }
-      for (int e = 0; e < w.nj; ++e) {
-        const int r = w.jrow[e], c = w.jcol[e];
-        if (w.eq[r] || w.fixed[c]) continue;
-        rhs[w.kidx[c]] += w.jval[e] * (w.q[r] - w.sigs[r] * w.rp[r]);
+      for (int r = 0; r < m; ++r) {
+        if (w.eq[r]) continue;
+        const double cr = w.q[r] - w.sigs[r] * w.rp[r];
+        for (int p = w.free_ptr[r]; p < w.free_ptr[r + 1]; ++p) {
+          const int e = w.free_ent[p];
+          rhs[w.kidx[w.jcol[e]]] += w.jval[e] * cr;
+        }
       }
       for (int k = 0; k < K; ++k) w.sol[k] = w.rhs[k];
       w.kkt.solve(w.sol.data());
@@ -624,7 +635,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       // iterative refinement against the matrix without its static regularisation, while the residual is
       // not yet small against the right-hand side (the predictor only steers the centring: none)
       double rhs_norm = 0;
-      for (int k = 0; k < K; ++k) rhs_norm = std::max(rhs_norm, w.rhs[k].template lpNorm<Eigen::Infinity>());
+      for (int k = 0; refine && k < K; ++k) rhs_norm = std::max(rhs_norm, w.rhs[k].template lpNorm<Eigen::Infinity>());
       for (int rf = 0; refine && rf < s_.refinement_steps; ++rf) {
         w.kkt.multiply(w.sol.data(), w.res.data());
         double res_norm = 0;
@@ -658,12 +669,12 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
           continue;
         }
         w.dy[r] = w.q[r] - w.sigs[r] * w.ds[r];
-        w.dvl[r] = w.has_gl[r] ? -(w.cvl[r] + w.vl[r] * w.ds[r]) / w.ssl[r] : 0;
-        w.dvu[r] = w.has_gu[r] ? -(w.cvu[r] - w.vu[r] * w.ds[r]) / w.ssu[r] : 0;
+        w.dvl[r] = w.has_gl[r] ? -(w.cvl[r] + w.vl[r] * w.ds[r]) * w.issl[r] : 0;
+        w.dvu[r] = w.has_gu[r] ? -(w.cvu[r] - w.vu[r] * w.ds[r]) * w.issu[r] : 0;
       }
       for (int i = 0; i < n; ++i) {
-        w.dzl[i] = w.has_xl[i] ? -(w.cl[i] + w.zl[i] * w.dx[i]) / w.sxl[i] : 0;
-        w.dzu[i] = w.has_xu[i] ? -(w.cu[i] - w.zu[i] * w.dx[i]) / w.sxu[i] : 0;
+        w.dzl[i] = w.has_xl[i] ? -(w.cl[i] + w.zl[i] * w.dx[i]) * w.isxl[i] : 0;
+        w.dzu[i] = w.has_xu[i] ? -(w.cu[i] - w.zu[i] * w.dx[i]) * w.isxu[i] : 0;
       }
       timing_.solve_s += seconds(ts, clock::now());
     };
