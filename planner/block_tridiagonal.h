@@ -39,7 +39,7 @@ class BlockTridiagonalLdlt {
     a_.assign(blocks, Block::Zero());
     b_.assign(blocks > 0 ? blocks - 1 : 0, Block::Zero());
     l_.assign(blocks, Block::Zero());
-    c_.assign(blocks > 0 ? blocks - 1 : 0, Block::Zero());
+    c_.assign(blocks > 0 ? blocks - 1 : 0, CouplingBlock::Zero());
     perm_.assign(blocks, Perm{});
   }
   int blocks() const { return static_cast<int>(a_.size()); }
@@ -193,7 +193,10 @@ class BlockTridiagonalLdlt {
     return true;
   }
 
-  Blocks a_, b_, l_, c_;
+  // F_k row-major: its first C rows are contiguous, so the sweeps read C NB doubles per block, not NB^2
+  using CouplingBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  Blocks a_, b_, l_;
+  std::vector<CouplingBlock, Eigen::aligned_allocator<CouplingBlock>> c_;
   std::vector<Perm> perm_;
   int coupled_ = NB;
   int perturbed_ = 0;
