@@ -73,6 +73,23 @@ TEST(StructuredIpm, BlockTridiagonalLdltMatchesDenseSolve) {
   }
   kkt.multiply(x.data(), y.data());
   for (int k = 0; k < blocks; ++k) EXPECT_LT((y[k] - rhs.segment<NB>(NB * k)).norm(), 1e-9);
+  // a stage coupled to the previous one through its first 3 slots only: the same solve on 3-row couplings
+  constexpr int kCoupled = 3;
+  for (int k = 0; k + 1 < blocks; ++k) {
+    kkt.sub(k).bottomRows<NB - kCoupled>().setZero();
+    dense.block<NB - kCoupled, NB>(NB * (k + 1) + kCoupled, NB * k).setZero();
+    dense.block<NB, NB - kCoupled>(NB * k, NB * (k + 1) + kCoupled).setZero();
+  }
+  kkt.setCoupledRows(kCoupled);
+  ASSERT_TRUE(kkt.factorize(NX));
+  for (int k = 0; k < blocks; ++k) x[k] = rhs.segment<NB>(NB * k);
+  kkt.solve(x.data());
+  const Eigen::VectorXd ref_coupled = dense.partialPivLu().solve(rhs);
+  for (int k = 0; k < blocks; ++k) {
+    for (int i = 0; i < NB; ++i) {
+      ASSERT_NEAR(x[k](i), ref_coupled(NB * k + i), 1e-8 * (1 + std::fabs(ref_coupled(NB * k + i))));
+    }
+  }
   // a wrong inertia is reported, not factorised
   kkt.diag(3)(0, 0) = -100;
   EXPECT_FALSE(kkt.factorize(NX));
