@@ -10,8 +10,7 @@ namespace tiltwing {
 /// Parsed `[SCENARIO] [--option value] [--flag]`; the scenario defaults to paper_forward.yaml.
 class BenchArgs {
  public:
-  /// Parses argv against the options that take a value and the flags; on anything else prints `usage`
-  /// to stderr and returns false.
+  /// Parses argv against the valued options and the flags; false (usage on stderr) on anything else.
   bool parse(int argc, char** argv, const std::vector<std::string>& valued, const std::vector<std::string>& flags,
              const std::string& usage);
   /// The scenario file given, or the shipped paper_forward.yaml.

@@ -24,8 +24,7 @@ struct MeshedScenario {
   PlannerContext context() const { return {params, scenario.boundary, settings, {}}; }
 };
 
-/// Loads the aircraft and path of `sc`, meshes it at `steps` uniform steps and solves P1 there; false
-/// (out->res.diagnosis says why) when P1 is not usable.
+/// Meshes `sc` at `steps` uniform steps and solves P1 there; false (see out->res.diagnosis) if unusable.
 bool meshScenario(const Scenario& sc, long steps, MeshedScenario* out);
 
 }  // namespace tiltwing
