@@ -21,6 +21,7 @@
 #include "planner/speed_profile_internal.h"
 #include "planner/tube_program.h"
 #include "sim/aircraft_loader.h"
+#include "tests/support/meshed_scenario.h"
 
 namespace tiltwing {
 namespace {
@@ -72,6 +73,23 @@ TEST(StructuredIpm, BlockTridiagonalLdltMatchesDenseSolve) {
   }
   kkt.multiply(x.data(), y.data());
   for (int k = 0; k < blocks; ++k) EXPECT_LT((y[k] - rhs.segment<NB>(NB * k)).norm(), 1e-9);
+  // a stage coupled to the previous one through its first 3 slots only: the same solve on 3-row couplings
+  constexpr int kCoupled = 3;
+  for (int k = 0; k + 1 < blocks; ++k) {
+    kkt.sub(k).bottomRows<NB - kCoupled>().setZero();
+    dense.block<NB - kCoupled, NB>(NB * (k + 1) + kCoupled, NB * k).setZero();
+    dense.block<NB, NB - kCoupled>(NB * k, NB * (k + 1) + kCoupled).setZero();
+  }
+  kkt.setCoupledRows(kCoupled);
+  ASSERT_TRUE(kkt.factorize(NX));
+  for (int k = 0; k < blocks; ++k) x[k] = rhs.segment<NB>(NB * k);
+  kkt.solve(x.data());
+  const Eigen::VectorXd ref_coupled = dense.partialPivLu().solve(rhs);
+  for (int k = 0; k < blocks; ++k) {
+    for (int i = 0; i < NB; ++i) {
+      ASSERT_NEAR(x[k](i), ref_coupled(NB * k + i), 1e-8 * (1 + std::fabs(ref_coupled(NB * k + i))));
+    }
+  }
   // a wrong inertia is reported, not factorised
   kkt.diag(3)(0, 0) = -100;
   EXPECT_FALSE(kkt.factorize(NX));
@@ -218,18 +236,14 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
   int compared = 0;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
-    const Scenario sc = loadScenario(file);
-    const AircraftParams p = loadAircraftParams(sc.aircraft);
-    const Path path(sc.path);
-    PlannerSettings s = sc.planner;
-    s.mesh.steps = 100;
-    s.mesh.step_m = 0;
-    const PlannerContext c{p, sc.boundary, s, {}};
-    PlanResult res;
-    const long steps = checkPlannerInputs(c, path);
-    const auto dc = buildDcSplit(c, &res);
-    MeshedP1 m;
-    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(file), 100, &ms)) << ms.res.diagnosis;
+    const AircraftParams& p = ms.params;
+    const PlannerSettings& s = ms.settings;
+    const PlannerContext c = ms.context();
+    const DcDecomposition* dc = ms.dc.get();
+    const MeshedP1& m = ms.p1;
+    PlanResult& res = ms.res;
     const Reference ref{m.ps.gamma, m.ps.gamma_rate};
     Guess guess;
     guess.energy = m.p1.energy;
@@ -301,19 +315,12 @@ TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
   int compared = 0, its_a = 0, its_b = 0;
   for (const std::string& file : files) {
     SCOPED_TRACE(file);
-    const Scenario sc = loadScenario(file);
-    const AircraftParams p = loadAircraftParams(sc.aircraft);
-    const Path path(sc.path);
-    PlannerSettings s = sc.planner;
-    s.mesh.steps = 200;
-    s.mesh.step_m = 0;
-    const PlannerContext c{p, sc.boundary, s, {}};
-    PlanResult res;
-    const long steps = checkPlannerInputs(c, path);
-    const auto dc = buildDcSplit(c, &res);
-    MeshedP1 m;
-    ASSERT_TRUE(solveP1OnGradedMesh(c, path, *dc, steps, &m, &res)) << res.diagnosis;
-    PlannerSettings sa = s, sb = s;
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(file), 200, &ms)) << ms.res.diagnosis;
+    const AircraftParams& p = ms.params;
+    const Scenario& sc = ms.scenario;
+    const MeshedP1& m = ms.p1;
+    PlannerSettings sa = ms.settings, sb = ms.settings;
     sa.p1.solver = SpeedProfileSettings::Solver::Ipopt;
     sa.p1.tol = 1e-12;  // the reference, converged more tightly than the comparison
     sb.p1.solver = SpeedProfileSettings::Solver::Structured;
