@@ -12,6 +12,7 @@ PKGS=(
   coinor-libipopt-dev coinor-libclp-dev libglpk-dev libsdp-dev
   libyaml-cpp-dev nlohmann-json3-dev libxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-distributed
   clang libclang-rt-14-dev
 )
 
