@@ -13,6 +13,7 @@ PKGS=(
   libyaml-cpp-dev nlohmann-json3-dev libxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  python3-distributed
   clang libclang-rt-14-dev
 )
 

@@ -18,3 +18,4 @@ add_subdirectory(app)
 add_subdirectory(render)
 add_subdirectory(hardening)
 add_subdirectory(python)  # pytest on the Python package, when it is built
+add_subdirectory(dask)  # the Dask campaign script against one local batch, when distributed is installed
