@@ -138,60 +138,27 @@ int runBatch(const CliArgs& cli) {
   checkBatchSize(sc, plan->plan, model->opt.timestep, static_cast<double>(samples) * static_cast<double>(types.size()),
                  "--samples " + std::to_string(samples) + " x " + std::to_string(types.size()) + " controller(s)", true);
 
+  BatchFlights flights;
+  flights.nominal = model.get();
+  flights.params = params;
+  flights.plan = &plan->plan;
+  flights.planner = plan->planner;
+  flights.plan_source = plan->source;
+  flights.controllers = types;
+  flights.seed = seed;
+  flights.first = first;
+  flights.samples = samples;
+  flights.threads = threads;
   BatchReport report;
-  report.scenario = &sc;
-  report.seed = seed;
-  report.first_sample = first;
-  report.threads = workerCount(threads, static_cast<size_t>(samples));
-  report.plan_source = plan->source;
-  report.criteria = failureCriteria(sc);
-
-  // the controllers are designed once, on the nominal model: the samples test that design
-  const auto design_start = Clock::now();
-  std::vector<std::unique_ptr<TrackingDesign>> designs;
-  FlightJob job;
-  for (ControllerType t : types) {
-    ControllerSettings c = sc.controller;
-    c.type = t;
-    designs.push_back(designController(model.get(), params, plan->plan, sc, c));
-    if (designs.back()->status() != SimStatus::Ok) {
-      std::cerr << "error: " << sc.file << ": the " << toString(t) << " design failed ("
-                << toString(designs.back()->status()) << "): " << designs.back()->message() << "\n";
-      return kExitSimFailed;
-    }
-    job.designs.push_back(designs.back().get());
-  }
-  report.design_wall_s = since(design_start);
-
-  report.samples = drawSamples(sc, seed, first, samples);
-  job.nominal = model.get();
-  job.params = params;
-  job.sim = sc.sim;
-  job.samples = &report.samples;
-  job.threads = threads;
-  job.trace_hz = sc.batch.trace_hz;
-  job.tube_min_speed_mps = sc.batch.tube_min_speed_mps;
-  const auto fly_start = Clock::now();
-  std::vector<std::vector<SampleRun>> runs;
+  std::string error;
+  bool flown = false;
   {
     ProgressBar bar("[batch] flying", samples);
-    runs = flySamples(job, [&](long done, long) { bar.update(done); });
+    flown = flyBatch(sc, flights, &report, &error, [&](long done, long) { bar.update(done); });
   }
-  report.flight_wall_s = since(fly_start);
-  for (size_t c = 0; c < types.size(); ++c) {
-    ControllerOutcome o;
-    o.controller = toString(types[c]);
-    o.runs = std::move(runs[c]);
-    judgeOutcome(report.criteria, sc, &o);
-    report.outcomes.push_back(std::move(o));
-  }
-  if (!report.criteria.plan_checks.empty()) {
-    if (plan->planner.is_null()) {
-      report.plan_checks_note = "the plan file has no summary.json with a planner object beside it";
-    } else {
-      const nlohmann::json s = {{"planner", plan->planner}};
-      for (const Check& c : report.criteria.plan_checks) report.plan_check_results.push_back(evaluateCheck(c, s));
-    }
+  if (!flown) {
+    std::cerr << "error: " << error << "\n";
+    return kExitSimFailed;
   }
 
   // ---- outputs: each file atomic; summary.json last, listing the others ----

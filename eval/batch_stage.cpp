@@ -1,5 +1,6 @@
 #include "eval/batch_stage.h"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -77,6 +78,64 @@ std::vector<BatchSample> drawSamples(const Scenario& sc, uint64_t seed, long fir
   s.reserve(static_cast<size_t>(count));
   for (long i = 0; i < count; ++i) s.push_back(drawSample(sc.batch, sc.wind, seed, first + i));
   return s;
+}
+
+bool flyBatch(const Scenario& sc, const BatchFlights& in, BatchReport* report, std::string* error,
+              const std::function<void(long, long)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  BatchReport& r = *report;
+  r.scenario = &sc;
+  r.seed = in.seed;
+  r.first_sample = in.first;
+  r.threads = workerCount(in.threads, static_cast<size_t>(in.samples));
+  r.plan_source = in.plan_source;
+  r.criteria = failureCriteria(sc);
+
+  // the controllers are designed once, on the nominal model: the samples test that design
+  const auto design_start = Clock::now();
+  std::vector<std::unique_ptr<TrackingDesign>> designs;
+  FlightJob job;
+  for (const ControllerType& t : in.controllers) {
+    ControllerSettings c = sc.controller;
+    c.type = t;
+    designs.push_back(designController(in.nominal, in.params, *in.plan, sc, c));
+    if (designs.back()->status() != SimStatus::Ok) {
+      *error = sc.file + ": the " + t.name + " design failed (" + toString(designs.back()->status()) +
+               "): " + designs.back()->message();
+      return false;
+    }
+    job.designs.push_back(designs.back().get());
+  }
+  r.design_wall_s = since(design_start);
+
+  r.samples = drawSamples(sc, in.seed, in.first, in.samples);
+  job.nominal = in.nominal;
+  job.params = in.params;
+  job.sim = sc.sim;
+  job.samples = &r.samples;
+  job.threads = in.threads;
+  job.trace_hz = sc.batch.trace_hz;
+  job.tube_min_speed_mps = sc.batch.tube_min_speed_mps;
+  const auto fly_start = Clock::now();
+  std::vector<std::vector<SampleRun>> runs = flySamples(job, progress);
+  r.flight_wall_s = since(fly_start);
+  for (size_t c = 0; c < in.controllers.size(); ++c) {
+    ControllerOutcome o;
+    o.controller = in.controllers[c].name;
+    o.runs = std::move(runs[c]);
+    judgeOutcome(r.criteria, sc, &o);
+    r.outcomes.push_back(std::move(o));
+  }
+  if (!r.criteria.plan_checks.empty()) {
+    if (in.planner.is_null()) {
+      r.plan_checks_note = "the plan has no planner summary (a plan file without a summary.json beside it)";
+    } else {
+      const nlohmann::json s = {{"planner", in.planner}};
+      for (const Check& c : r.criteria.plan_checks) r.plan_check_results.push_back(evaluateCheck(c, s));
+    }
+  }
+  return true;
 }
 
 }  // namespace tiltwing

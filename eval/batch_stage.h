@@ -2,6 +2,7 @@
 // the controllers designed on the nominal model, and the samples drawn from the batch section.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/batch_report.h"
 #include "eval/batch_sampler.h"
 #include "eval/scenario.h"
 #include "planner/plan.h"
@@ -44,5 +46,25 @@ void checkBatchSize(const Scenario& sc, const Plan& plan, double model_timestep_
 
 /// Samples first .. first + count - 1 of the batch seeded with `seed`.
 std::vector<BatchSample> drawSamples(const Scenario& sc, uint64_t seed, long first, long count);
+
+/// What one batch flies: the nominal aircraft and plan, the controllers and the sample range.
+struct BatchFlights {
+  const mjModel* nominal = nullptr;   // the nominal model; not kept
+  AircraftParams params;              // its parameters
+  const Plan* plan = nullptr;         // the plan every sample flies
+  nlohmann::json planner;             // the plan's planner summary; null when it has none (a plan file alone)
+  std::string plan_source;            // "planned", or where the plan was read from
+  std::vector<ControllerType> controllers;
+  uint64_t seed = 0;
+  long first = 0, samples = 0;        // samples first .. first + samples - 1
+  int threads = 0;                    // 0: one per core
+};
+
+/// Designs each controller once on the nominal model, flies every sample with each, and judges
+/// them into `report` (scenario, seed, samples, outcomes, plan checks, wall times). `progress`, if
+/// set, gets (done, total) samples. False, with `error` naming the scenario and the controller, if a
+/// design fails.
+bool flyBatch(const Scenario& sc, const BatchFlights& in, BatchReport* report, std::string* error,
+              const std::function<void(long, long)>& progress = {});
 
 }  // namespace tiltwing

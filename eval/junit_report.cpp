@@ -4,30 +4,11 @@
 #include <ctime>
 
 #include "common/atomic_file.h"
+#include "common/xml_escape.h"
 
 namespace tiltwing {
 
 namespace {
-
-// escapes markup characters and drops what XML 1.0 cannot carry (control characters)
-std::string xml(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (const char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      case '\n': o += "&#10;"; break;
-      case '\t': o += "&#9;"; break;
-      default: o += c < 0x20 ? '?' : ch;
-    }
-  }
-  return o;
-}
 
 std::string num(double v, const char* f = "%.6g") {
   char buf[32];
@@ -62,32 +43,32 @@ std::string junitXml(const JunitRun& run, const std::vector<Check>& checks, cons
   const std::string counts = " tests=\"" + std::to_string(checks.size()) + "\" failures=\"" + std::to_string(failures) +
                              "\" errors=\"" + std::to_string(errors) + "\"";
   const std::string time = " time=\"" + num(run.time_s, "%.3f") + "\"";
-  const std::string classname = xml(run.suite + ".checks");
+  const std::string classname = escapeXml(run.suite + ".checks");
   std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   o += "<testsuites name=\"tiltwing\"" + counts + time + ">\n";
-  o += "  <testsuite name=\"" + xml(run.suite) + "\"" + counts + " skipped=\"0\"" + time + " timestamp=\"" +
+  o += "  <testsuite name=\"" + escapeXml(run.suite) + "\"" + counts + " skipped=\"0\"" + time + " timestamp=\"" +
        timestamp() + "\">\n";
   o += "    <properties>\n";
-  o += "      <property name=\"scenario_file\" value=\"" + xml(run.scenario_file) + "\"/>\n";
-  o += "      <property name=\"controller\" value=\"" + xml(run.controller) + "\"/>\n";
+  o += "      <property name=\"scenario_file\" value=\"" + escapeXml(run.scenario_file) + "\"/>\n";
+  o += "      <property name=\"controller\" value=\"" + escapeXml(run.controller) + "\"/>\n";
   o += "    </properties>\n";
   if (evaluated) {
     for (const CheckResult& r : results) {
-      o += "    <testcase name=\"" + xml(caseName(r.check)) + "\" classname=\"" + classname + "\" time=\"0\"";
+      o += "    <testcase name=\"" + escapeXml(caseName(r.check)) + "\" classname=\"" + classname + "\" time=\"0\"";
       if (r.passed) {
         o += "/>\n";
         continue;
       }
       const std::string measured = r.value ? num(*r.value) : "n/a";
-      o += ">\n      <failure type=\"threshold\" message=\"" + xml(r.check.metric + ": " + r.message) + "\">" +
-           xml("measured " + measured + ", required " + r.check.op + " " + num(r.check.threshold) + " (" +
+      o += ">\n      <failure type=\"threshold\" message=\"" + escapeXml(r.check.metric + ": " + r.message) + "\">" +
+           escapeXml("measured " + measured + ", required " + r.check.op + " " + num(r.check.threshold) + " (" +
                r.check.text + ", " + r.check.where + ")") +
            "</failure>\n    </testcase>\n";
     }
   } else {
     for (const Check& c : checks) {
-      o += "    <testcase name=\"" + xml(caseName(c)) + "\" classname=\"" + classname + "\" time=\"0\">\n";
-      o += "      <error type=\"not_evaluated\" message=\"" + xml("not evaluated: " + run.not_evaluated) + "\"/>\n";
+      o += "    <testcase name=\"" + escapeXml(caseName(c)) + "\" classname=\"" + classname + "\" time=\"0\">\n";
+      o += "      <error type=\"not_evaluated\" message=\"" + escapeXml("not evaluated: " + run.not_evaluated) + "\"/>\n";
       o += "    </testcase>\n";
     }
   }

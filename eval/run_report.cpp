@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "common/atomic_file.h"
+#include "common/xml_escape.h"
 
 #ifndef TILTWING_VERSION
 #define TILTWING_VERSION "unknown"
@@ -26,22 +27,6 @@ constexpr double kDeg = 180.0 / M_PI;
 constexpr int kWidth = 560, kHeight = 230;
 constexpr int kLeft = 62, kRight = 12, kTop = 26, kBottom = 34;
 constexpr int kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
-
-std::string escapeHtml(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 // shortest round-trippable-enough text of a finite number (the charts need no more than 6 digits)
 std::string num(double v) {
@@ -128,11 +113,11 @@ void timeRange(const std::vector<Chart>& charts, double* t0, double* t1) {
 void writeChartSvg(std::ostream& o, const Chart& c, double t0, double t1) {
   double lo, hi;
   valueRange(c, &lo, &hi);
-  o << "<figure class=\"chart\" id=\"" << c.id << "\">\n<figcaption>" << escapeHtml(c.title) << " ["
-    << escapeHtml(c.unit) << "]";
+  o << "<figure class=\"chart\" id=\"" << c.id << "\">\n<figcaption>" << escapeXml(c.title) << " ["
+    << escapeXml(c.unit) << "]";
   for (const Series& s : c.series) {
     o << " <span class=\"key\" style=\"color:" << s.color << "\">" << (s.dashed ? "- - " : "&#9472;&#9472; ")
-      << escapeHtml(s.name) << "</span>";
+      << escapeXml(s.name) << "</span>";
   }
   o << "</figcaption>\n";
   o << "<svg class=\"frame\" width=\"" << kWidth << "\" height=\"" << kHeight << "\" viewBox=\"0 0 " << kWidth << ' '
@@ -160,7 +145,7 @@ void writeChartSvg(std::ostream& o, const Chart& c, double t0, double t1) {
     << "\" viewBox=\"" << num(t0) << ' ' << num(-hi) << ' ' << num(t1 - t0) << ' ' << num(hi - lo)
     << "\" preserveAspectRatio=\"none\" data-t0=\"" << num(t0) << "\" data-t1=\"" << num(t1) << "\">\n";
   for (const Series& s : c.series) {
-    o << "<polyline class=\"line\" data-name=\"" << escapeHtml(s.name) << "\" stroke=\"" << s.color << "\""
+    o << "<polyline class=\"line\" data-name=\"" << escapeXml(s.name) << "\" stroke=\"" << s.color << "\""
       << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"";
     for (size_t i = 0; i < s.t.size(); ++i) o << (i ? " " : "") << num(s.t[i]) << ',' << num(-s.y[i]);
     o << "\"/>\n";
@@ -209,7 +194,7 @@ void writeScalarTable(std::ostream& o, const char* title, const nlohmann::json& 
   o << "<table class=\"metrics\"><caption>" << title << "</caption>\n";
   for (auto it = section.begin(); it != section.end(); ++it) {
     if (it.value().is_object() || it.value().is_array()) continue;
-    o << "<tr><th>" << escapeHtml(it.key()) << "</th><td>" << escapeHtml(cellText(it.value())) << "</td></tr>\n";
+    o << "<tr><th>" << escapeXml(it.key()) << "</th><td>" << escapeXml(cellText(it.value())) << "</td></tr>\n";
   }
   o << "</table>\n";
 }
@@ -228,9 +213,9 @@ void writeChecks(std::ostream& o, const nlohmann::json& checks) {
   o << "<table class=\"checks\"><tr><th>result</th><th>check</th><th>value</th><th>where</th></tr>\n";
   for (const nlohmann::json& r : results) {
     const std::string res = r.value("result", "");
-    o << "<tr class=\"" << (res == "pass" ? "pass" : "fail") << "\"><td>" << escapeHtml(res) << "</td><td>"
-      << escapeHtml(r.value("check", "")) << "</td><td>" << escapeHtml(r.value("message", "")) << "</td><td>"
-      << escapeHtml(r.value("source", "")) << "</td></tr>\n";
+    o << "<tr class=\"" << (res == "pass" ? "pass" : "fail") << "\"><td>" << escapeXml(res) << "</td><td>"
+      << escapeXml(r.value("check", "")) << "</td><td>" << escapeXml(r.value("message", "")) << "</td><td>"
+      << escapeXml(r.value("source", "")) << "</td></tr>\n";
   }
   o << "</table></section>\n";
 }
@@ -370,15 +355,15 @@ std::string runReportHtml(const RunReportInput& in) {
   const std::string name = sm.value("scenario", std::string("tiltwing run"));
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>tiltwing: "
-    << escapeHtml(name) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+    << escapeXml(name) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
   const nlohmann::json checks = sm.value("checks", kEmpty);
   const bool pass = !checks.is_object() || checks.value("failed", 0) == 0;
-  o << "<h1>" << escapeHtml(name) << " <span class=\"verdict " << (pass ? "pass" : "fail") << "\">"
+  o << "<h1>" << escapeXml(name) << " <span class=\"verdict " << (pass ? "pass" : "fail") << "\">"
     << (pass ? "PASS" : "FAIL") << "</span></h1>\n";
-  o << "<p class=\"sub\">scenario <code>" << escapeHtml(sm.value("scenario_file", std::string("?"))) << "</code>";
+  o << "<p class=\"sub\">scenario <code>" << escapeXml(sm.value("scenario_file", std::string("?"))) << "</code>";
   const nlohmann::json tracking = sm.value("tracking", kEmpty);
-  if (tracking.contains("controller")) o << " &#183; controller <code>" << escapeHtml(cellText(tracking["controller"])) << "</code>";
-  if (tracking.contains("wind")) o << " &#183; wind <code>" << escapeHtml(cellText(tracking["wind"])) << "</code>";
+  if (tracking.contains("controller")) o << " &#183; controller <code>" << escapeXml(cellText(tracking["controller"])) << "</code>";
+  if (tracking.contains("wind")) o << " &#183; wind <code>" << escapeXml(cellText(tracking["wind"])) << "</code>";
   o << " &#183; tiltwing " << TILTWING_VERSION << ", MuJoCo " << mj_versionString() << ", Eigen " << EIGEN_WORLD_VERSION
     << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION << "</p>\n";
 
@@ -390,7 +375,7 @@ std::string runReportHtml(const RunReportInput& in) {
   } else {
     o << "<video id=\"transition\" controls preload=\"auto\" muted src=\"data:video/mp4;base64,"
       << base64Encode(readBinary(in.video_file)) << "\"></video>\n<p class=\"sub\">"
-      << escapeHtml(in.video_name) << "</p>\n";
+      << escapeXml(in.video_name) << "</p>\n";
   }
   o << "</section>\n";
 

@@ -1,7 +1,6 @@
 // tiltwing.batch and tiltwing.Batch: the Monte Carlo stage of `tiltwing batch` (eval/batch_stage.h,
 // eval/batch_runner.h, eval/batch_report.h) on a plan made in Python, with built-in controllers
 // (flown on a pool of C++ threads, so a Python callable cannot be one of them).
-#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,10 +33,6 @@ struct BatchHandle {
   BatchReport report;
 };
 
-double since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 std::vector<ControllerType> controllerTypes(const std::vector<std::string>& names) {
   std::vector<ControllerType> out;
   for (const std::string& n : names) {
@@ -51,7 +46,7 @@ std::vector<ControllerType> controllerTypes(const std::vector<std::string>& name
 }
 
 // what `tiltwing batch` does between reading its input and writing its files
-void flyBatch(const PlanHandle& plan, long samples, uint64_t seed, long first, int threads,
+void flyBatchInto(const PlanHandle& plan, long samples, uint64_t seed, long first, int threads,
               const std::vector<ControllerType>& types, BatchHandle* h) {
   const Scenario& sc = h->sc;
   BatchReport& report = h->report;
@@ -59,54 +54,19 @@ void flyBatch(const PlanHandle& plan, long samples, uint64_t seed, long first, i
   const AircraftParams params = readAircraftParams(model.get(), sc.aircraft);
   checkBatchSize(sc, plan.plan, model->opt.timestep, static_cast<double>(samples) * static_cast<double>(types.size()),
                  "samples=" + std::to_string(samples) + " x " + std::to_string(types.size()) + " controller(s)", true);
-  report.scenario = &sc;
-  report.seed = seed;
-  report.first_sample = first;
-  report.threads = workerCount(threads, static_cast<size_t>(samples));
-  report.plan_source = plan.source;
-  report.criteria = failureCriteria(sc);
-
-  const auto design_start = std::chrono::steady_clock::now();
-  std::vector<std::unique_ptr<TrackingDesign>> designs;
-  FlightJob job;
-  for (const ControllerType& t : types) {
-    ControllerSettings c = sc.controller;
-    c.type = t;
-    designs.push_back(designController(model.get(), params, plan.plan, sc, c));
-    if (designs.back()->status() != SimStatus::Ok) {
-      throw SimulationError(sc.file + ": the " + t.name + " design failed (" + toString(designs.back()->status()) +
-                            "): " + designs.back()->message());
-    }
-    job.designs.push_back(designs.back().get());
-  }
-  report.design_wall_s = since(design_start);
-
-  report.samples = drawSamples(sc, seed, first, samples);
-  job.nominal = model.get();
-  job.params = params;
-  job.sim = sc.sim;
-  job.samples = &report.samples;
-  job.threads = threads;
-  job.trace_hz = sc.batch.trace_hz;
-  job.tube_min_speed_mps = sc.batch.tube_min_speed_mps;
-  const auto fly_start = std::chrono::steady_clock::now();
-  std::vector<std::vector<SampleRun>> runs = flySamples(job);
-  report.flight_wall_s = since(fly_start);
-  for (size_t c = 0; c < types.size(); ++c) {
-    ControllerOutcome o;
-    o.controller = types[c].name;
-    o.runs = std::move(runs[c]);
-    judgeOutcome(report.criteria, sc, &o);
-    report.outcomes.push_back(std::move(o));
-  }
-  if (!report.criteria.plan_checks.empty()) {
-    if (plan.summary.is_null()) {
-      report.plan_checks_note = "the plan was read from a file, without its planner summary";
-    } else {
-      const nlohmann::json s = {{"planner", plan.summary}};
-      for (const Check& c : report.criteria.plan_checks) report.plan_check_results.push_back(evaluateCheck(c, s));
-    }
-  }
+  BatchFlights flights;
+  flights.nominal = model.get();
+  flights.params = params;
+  flights.plan = &plan.plan;
+  flights.planner = plan.summary;
+  flights.plan_source = plan.source;
+  flights.controllers = types;
+  flights.seed = seed;
+  flights.first = first;
+  flights.samples = samples;
+  flights.threads = threads;
+  std::string error;
+  if (!tiltwing::flyBatch(sc, flights, &report, &error)) throw SimulationError(error);
 }
 
 // one controller's samples: each batch metric as an array, the verdicts and statuses
@@ -178,7 +138,7 @@ void bindBatch(py::module_& m) {
             batchControllers(sc, controllerTypes(controllers.value_or(std::vector<std::string>{})));
         auto h = std::make_shared<BatchHandle>();
         h->sc = sc;
-        runInterruptible([&] { flyBatch(plan, n, seed.value_or(sc.batch.seed), first_sample, threads, types, h.get()); });
+        runInterruptible([&] { flyBatchInto(plan, n, seed.value_or(sc.batch.seed), first_sample, threads, types, h.get()); });
         return h;
       },
       py::arg("scenario"), py::arg("plan"), py::arg("samples") = py::none(), py::arg("seed") = py::none(),
