@@ -298,7 +298,96 @@ void YamlMap::finish() const {
   }
 }
 
+namespace {
+
+bool blankAt(const std::string& line, size_t i) { return i >= line.size() || line[i] == ' ' || line[i] == '\t'; }
+
+// yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
+// block-level token starts: ",a: b", "- a\n,", "&x ,". Such a ',' is a syntax error in YAML anyway, so
+// the text is scanned for it first. Returns false with the 1-based line and column of the first one.
+// Quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
+// a more indented line are skipped.
+bool findStrayComma(const std::string& text, int* line_no, int* column) {
+  std::istringstream in(text);
+  std::string line;
+  int depth = 0;            // inside [ ] and { }
+  char quote = 0;           // inside a quoted scalar (which may span lines)
+  int block_parent = -1;    // inside a block scalar: its lines are indented deeper than this
+  bool plain_open = false;  // the previous line ended inside a plain scalar
+  for (int l = 1; std::getline(in, line); ++l) {
+    size_t indent = 0;
+    while (indent < line.size() && line[indent] == ' ') ++indent;
+    const bool blank = indent == line.size();
+    if (block_parent >= 0) {
+      if (blank || static_cast<int>(indent) > block_parent) continue;
+      block_parent = -1;
+    }
+    bool token_start = !(plain_open && indent > 0 && depth == 0 && quote == 0);
+    if (blank) continue;
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quote == '\'') {
+        if (c == '\'') {
+          if (i + 1 < line.size() && line[i + 1] == '\'') ++i;
+          else quote = 0, token_start = false;
+        }
+        continue;
+      }
+      if (quote == '"') {
+        if (c == '\\') ++i;
+        else if (c == '"') quote = 0, token_start = false;
+        continue;
+      }
+      if (c == ' ' || c == '\t') continue;
+      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
+      if (depth > 0) {
+        if (c == '[' || c == '{') ++depth;
+        if (c == ']' || c == '}') --depth, token_start = true;
+        if (c == '"' || c == '\'') quote = c;
+        continue;
+      }
+      if (!token_start) {
+        if (c == ':' && blankAt(line, i + 1)) token_start = true;
+        continue;
+      }
+      if (c == ',') {
+        *line_no = l;
+        *column = static_cast<int>(i) + 1;
+        return false;
+      }
+      if (c == '[' || c == '{') {
+        ++depth;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if ((c == '-' || c == '?' || c == ':') && blankAt(line, i + 1)) {
+        // an indicator: a token starts after it
+      } else if (i == 0 && (line.compare(0, 3, "---") == 0 || line.compare(0, 3, "...") == 0) && blankAt(line, 3)) {
+        i += 2;
+      } else if (c == '&' || c == '!' || c == '*') {
+        while (!blankAt(line, i + 1)) ++i;  // an anchor, tag or alias: a token may follow
+      } else if (c == '|' || c == '>') {
+        block_parent = static_cast<int>(indent);
+        break;
+      } else if (c == '%' && i == 0) {
+        break;  // a directive
+      } else {
+        token_start = false;  // a plain scalar
+      }
+    }
+    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0;
+  }
+  return true;
+}
+
+}  // namespace
+
 YAML::Node parseYamlText(const std::string& text, const std::string& file) {
+  int stray_line = 0, stray_column = 0;
+  if (!findStrayComma(text, &stray_line, &stray_column)) {
+    throw ScenarioError(file + ":" + std::to_string(stray_line) + ": YAML syntax error: ',' at column " +
+                        std::to_string(stray_column) + " outside a flow collection ([...] or {...}); quote a value "
+                        "that starts with a comma");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

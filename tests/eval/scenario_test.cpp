@@ -131,6 +131,26 @@ TEST(Scenario, PathThatDoublesBackIsReported) {
   EXPECT_NE(e.find("doubles back"), std::string::npos) << e;
 }
 
+// yaml-cpp 0.7 allocates without end on a ',' where a block-level token starts; the reader refuses
+// it first, and must still accept the commas that YAML allows
+TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
+  for (const char* text : {",ame: nan\naircraft: ../models/vahana.xml\n", "name: t\n- a\n,\n", "name: &x ,\n",
+                           "# c\n  ,name: t\n", "---\n,\n"}) {
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("YAML syntax error: ',' at column"), std::string::npos) << text << ": " << e;
+    EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
+  }
+  EXPECT_NE(errorOf("name: t\n- a\n  ,\n- b\n,\n").find(":5: YAML syntax error: ',' at column 1"), std::string::npos);
+  // commas inside plain, quoted, flow and block scalars, comments, and a continued plain scalar
+  const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
+  EXPECT_FALSE(sc.name.empty());
+  for (const char* text : {"name: a, b\n", "name: 'x,\n  ,y'\n", "name: \"x\n,y\"\n", "name: a\n  ,b\n",
+                           "name: |\n  ,x\n"}) {
+    const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
+    EXPECT_EQ(e.find("outside a flow collection"), std::string::npos) << text << ": " << e;
+  }
+}
+
 TEST(Scenario, SyntaxErrorHasLine) {
   const std::string e = errorOf("name: t\npath: [1, 2\n");
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
