@@ -9,9 +9,11 @@ add_library(tiltwing_app
   cmd_sim.cpp
   cmd_tune.cpp
   output_paths.cpp
+  version.cpp
 )
 target_include_directories(tiltwing_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tiltwing_app PUBLIC tiltwing_eval)
+target_link_libraries(tiltwing_app PUBLIC tiltwing_eval PRIVATE ${TILTWING_NLOPT} tiltwing::glpk PkgConfig::LIBAV)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS TILTWING_VERSION="${PROJECT_VERSION}")
 
 add_executable(tiltwing main.cpp)
 target_link_libraries(tiltwing PRIVATE tiltwing_app)

@@ -47,6 +47,13 @@ const std::vector<Command>& commands() {
 }
 
 int runGuarded(const Command& cmd, const std::vector<std::string>& args) {
+  // asked for help anywhere on the line: the usage, and nothing run
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: " << cmd.usage << "\n" << cmd.summary << "\n";
+      return kExitOk;
+    }
+  }
   try {
     return cmd.run(CliArgs(args, cmd.options));
   } catch (const UsageError& e) {

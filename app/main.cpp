@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/version.h"
 #include "common/cancellation.h"
 
 namespace {
@@ -78,7 +79,8 @@ class StopOnEpipe : public std::streambuf {
 };
 
 void usage(std::ostream& o) {
-  o << "usage: tiltwing COMMAND [ARGS]\n\ncommands:\n";
+  o << "usage: tiltwing COMMAND [ARGS]   (tiltwing COMMAND --help: that command's usage; tiltwing --version)\n\n"
+       "commands:\n";
   for (const auto& c : tiltwing::commands()) o << "  " << c.usage << "\n      " << c.summary << "\n";
   o << "\nexit codes: 0 ok, 1 checks failed, 2 bad input, 3 planning failed, 4 simulation failed,\n"
        "            5 output failed, 6 controller plugin failed, 10 internal error, 130 interrupted\n";
@@ -99,6 +101,10 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     usage(std::cout);
+    return tiltwing::kExitOk;
+  }
+  if (args[0] == "--version" || args[0] == "version") {
+    std::cout << tiltwing::versionText();
     return tiltwing::kExitOk;
   }
   for (const auto& c : tiltwing::commands()) {

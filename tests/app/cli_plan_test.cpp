@@ -1,7 +1,11 @@
 // `tiltwing plan` end to end: exit codes and messages for bad input (2) and failed planning (3), no
 // output left behind on failure, and complete plan.csv + summary.json on success.
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -89,6 +93,34 @@ TEST_F(CliPlan, RefinedPlanIsSolvedAndReportsBothStages) {
   const Plan pl = readPlanCsv(dir_ + "/out/plan.csv");
   EXPECT_NEAR(pl.v.back(), 20, 1e-6);
   for (size_t k = 0; k < pl.size(); ++k) EXPECT_EQ(pl.gamma_lo[k], pl.gamma_hi[k]) << "zero-width tube columns";
+}
+
+// stdout and the exit code of `tiltwing ARGS`
+std::pair<int, std::string> stdoutOf(const std::string& args) {
+  FILE* p = ::popen(("'" + std::string(TILTWING_BINARY) + "' " + args + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (size_t n; p && (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int status = p ? ::pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST_F(CliPlan, HelpAndVersionPrintToStdoutAndExitZero) {
+  const auto [vcode, version] = stdoutOf("--version");
+  EXPECT_EQ(vcode, 0);
+  for (const char* s : {"tiltwing 0.", "MuJoCo 2.", "IPOPT 3.", "NLopt 2.", "GLPK ", "Eigen 3.", "libav (FFmpeg) "}) {
+    EXPECT_NE(version.find(s), std::string::npos) << s << "\n" << version;
+  }
+  for (const char* args : {"sim --help", "sim -h", "plan scenario_that_is_not_read.yaml --help", "batch -h"}) {
+    const auto [code, out] = stdoutOf(args);
+    EXPECT_EQ(code, 0) << args;
+    const std::string cmd = std::string(args).substr(0, std::string(args).find(' '));
+    EXPECT_EQ(out.rfind("usage: tiltwing " + cmd + " SCENARIO", 0), 0u) << args << ": " << out;
+  }
+  // an unknown option is still bad input, named
+  const CliResult r = run("sim --helpme");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--helpme"), std::string::npos) << r.err;
 }
 
 TEST_F(CliPlan, UnknownRefineKeyIsBadInput) {
