@@ -49,6 +49,13 @@ int runSim(const CliArgs& cli) {
   const std::string folder_plan = (fs::path(out) / "plan.csv").string();
   const std::string plan_name = cli.value("--plan", folder_plan);
   if (plan_name.empty()) throw UsageError("option --plan needs a file name, got an empty string");
+  // the usual slip is flying before planning: say how to make the plan
+  std::error_code exists_ec;
+  if (!fs::exists(plan_name, exists_ec)) {
+    throw UsageError(plan_name + ": no plan to fly; make one with `tiltwing plan " + sc.file + " --out " +
+                     (fs::path(plan_name).parent_path().empty() ? std::string(".") : fs::path(plan_name).parent_path().string()) +
+                     "`, or give --plan FILE (or run `tiltwing run " + sc.file + "` to plan, fly and render)");
+  }
   ControllerSettings controller = sc.controller;
   if (cli.has("--controller")) {
     const std::string name = cli.value("--controller");

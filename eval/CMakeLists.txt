@@ -20,12 +20,13 @@ add_library(tiltwing_eval
   scenario_sim.cpp
   sim_stage.cpp
   summary.cpp
+  versions.cpp
   yaml_reader.cpp
 )
 target_include_directories(tiltwing_eval PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_eval PUBLIC tiltwing_planner tiltwing_sim tiltwing_render yaml-cpp
   nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE ${TILTWING_NLOPT})
+  PRIVATE ${TILTWING_NLOPT} tiltwing::glpk PkgConfig::LIBAV PkgConfig::IPOPT)
 
-# the report page names the version it was made by
-set_source_files_properties(run_report.cpp PROPERTIES COMPILE_DEFINITIONS TILTWING_VERSION="${PROJECT_VERSION}")
+# `tiltwing --version` and the report page name the version they were made by
+set_source_files_properties(versions.cpp PROPERTIES COMPILE_DEFINITIONS TILTWING_VERSION="${PROJECT_VERSION}")

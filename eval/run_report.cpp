@@ -8,15 +8,9 @@
 #include <sstream>
 #include <vector>
 
-#include <Eigen/Core>
-#include <mujoco/mujoco.h>
-
 #include "common/atomic_file.h"
 #include "common/xml_escape.h"
-
-#ifndef TILTWING_VERSION
-#define TILTWING_VERSION "unknown"
-#endif
+#include "eval/versions.h"
 
 namespace tiltwing {
 namespace {
@@ -364,8 +358,11 @@ std::string runReportHtml(const RunReportInput& in) {
   const nlohmann::json tracking = sm.value("tracking", kEmpty);
   if (tracking.contains("controller")) o << " &#183; controller <code>" << escapeXml(cellText(tracking["controller"])) << "</code>";
   if (tracking.contains("wind")) o << " &#183; wind <code>" << escapeXml(cellText(tracking["wind"])) << "</code>";
-  o << " &#183; tiltwing " << TILTWING_VERSION << ", MuJoCo " << mj_versionString() << ", Eigen " << EIGEN_WORLD_VERSION
-    << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION << "</p>\n";
+  // the versions as `tiltwing --version` prints them, one line each, joined with commas
+  std::istringstream lines(versionText());
+  std::string versions, line;
+  while (std::getline(lines, line)) versions += (versions.empty() ? "" : ", ") + line;
+  o << " &#183; " << escapeXml(versions) << "</p>\n";
 
   writeChecks(o, checks);
 

@@ -102,8 +102,16 @@ TEST_F(CliSim, MpcWritesItsSolverFiguresIntoTracking) {
 TEST_F(CliSim, MissingPlanIsBadInput) {
   const CliResult r = tiltwing("sim '" + scenario() + "' --plan '" + dir_ + "/none.csv' --out '" + dir_ + "/out'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("none.csv: cannot open plan file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("none.csv: no plan to fly; make one with `tiltwing plan "), std::string::npos) << r.err;
   EXPECT_FALSE(fileExists(dir_ + "/out/sim.csv"));
+}
+
+TEST_F(CliSim, SimBeforePlanSaysHowToMakeThePlan) {
+  const CliResult r = tiltwing("sim '" + scenario() + "' --out '" + dir_ + "/fresh'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("fresh/plan.csv: no plan to fly"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--out " + dir_ + "/fresh`"), std::string::npos) << r.err;
+  EXPECT_FALSE(fileExists(dir_ + "/fresh/sim.csv"));
 }
 
 TEST_F(CliSim, PlanForAnotherScenarioIsBadInput) {
