@@ -14,6 +14,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   python3-distributed
+  chromium python3-websocket
   clang libclang-rt-14-dev
 )
 
