@@ -1,5 +1,5 @@
 // The mpc controller's cost next to tvlqr's, in one run: a full simulation of a plan (calm air) under
-// each, interleaved over rounds, with the mpc's solve times (mean, p99, max per update), its iteration
+// tvlqr and under the mpc with each of its two horizon solvers, interleaved over rounds, with the mpc's solve times (mean, p99, max per update), its iteration
 // and fallback counts, and each run's real-time factor.
 //   mpc_bench PLAN.csv [rounds] [horizon_s] [update_hz]   (defaults: 3 rounds, sim/mpc_settings.h)
 #include <algorithm>
@@ -26,36 +26,48 @@ int main(int argc, char** argv) {
   const tw::UniqueMjModel m = tw::loadModel(path);
   const tw::AircraftParams p = tw::readAircraftParams(m.get(), path);
   tw::SimSettings s;
-  tw::ControllerSettings lqr, mpc;
-  mpc.type.name = "mpc";
-  if (argc > 3) mpc.mpc.horizon_s = std::atof(argv[3]);
-  if (argc > 4) mpc.mpc.update_hz = std::atof(argv[4]);
-
-  // the machine may be shared: alternate the two and keep each one's best round
-  tw::TrackingMetrics best_lqr, best_mpc;
-  for (int r = 0; r < rounds; ++r) {
-    const tw::SimResult a = tw::simulate(m.get(), p, plan, s, {}, lqr);
-    const tw::SimResult b = tw::simulate(m.get(), p, plan, s, {}, mpc);
-    if (a.status != tw::SimStatus::Ok || b.status != tw::SimStatus::Ok) {
-      std::fprintf(stderr, "mpc_bench: simulation failed: %s %s\n", a.message.c_str(), b.message.c_str());
-      return 1;
-    }
-    if (a.metrics.real_time_factor > best_lqr.real_time_factor) best_lqr = a.metrics;
-    if (b.metrics.real_time_factor > best_mpc.real_time_factor) best_mpc = b.metrics;
+  tw::ControllerSettings lqr, structured, riccati;
+  structured.type.name = riccati.type.name = "mpc";
+  riccati.mpc.solver = tw::MpcSolver::Riccati;
+  for (tw::ControllerSettings* c : {&structured, &riccati}) {
+    if (argc > 3) c->mpc.horizon_s = std::atof(argv[3]);
+    if (argc > 4) c->mpc.update_hz = std::atof(argv[4]);
   }
-  const tw::TrackingMetrics& q = best_mpc;
+
+  // the machine may be shared: alternate the three and keep each one's best round
+  struct Entry {
+    const char* name;
+    const tw::ControllerSettings* settings;
+    tw::TrackingMetrics best;
+  };
+  Entry entries[] = {{"tvlqr", &lqr, {}}, {"mpc", &structured, {}}, {"mpc/riccati", &riccati, {}}};
+  for (int r = 0; r < rounds; ++r) {
+    for (Entry& e : entries) {
+      const tw::SimResult a = tw::simulate(m.get(), p, plan, s, {}, *e.settings);
+      if (a.status != tw::SimStatus::Ok) {
+        std::fprintf(stderr, "mpc_bench: simulation under %s failed: %s\n", e.name, a.message.c_str());
+        return 1;
+      }
+      if (a.metrics.real_time_factor > e.best.real_time_factor) e.best = a.metrics;
+    }
+  }
   std::printf("tiltwing mpc bench: %s, %.1f s simulated, calm air (best of %d alternating rounds)\n", argv[1],
-              q.duration_s, rounds);
-  std::printf("  mpc: horizon %.2f s, %.0f Hz updates, %ld solves: mean %.3f ms, p99 %.3f ms, max %.3f ms, "
-              "%.1f iterations, %ld fallbacks, limits active in %.1f%%\n",
-              mpc.mpc.horizon_s, mpc.mpc.update_hz, q.mpc_solves, q.mpc_solve_mean_ms, q.mpc_solve_p99_ms,
-              q.mpc_solve_max_ms, q.mpc_iterations_mean, q.mpc_fallbacks, 100 * q.mpc_active_fraction);
-  std::printf("  %-8s %8.1fx real time  design %.3f s  max alt dev %.3f m  max V err %.3f m/s\n", "tvlqr",
-              best_lqr.real_time_factor, best_lqr.design_s, best_lqr.max_alt_dev_m, best_lqr.max_speed_err_mps);
-  std::printf("  %-8s %8.1fx real time  design %.3f s  max alt dev %.3f m  max V err %.3f m/s\n", "mpc",
-              q.real_time_factor, q.design_s, q.max_alt_dev_m, q.max_speed_err_mps);
-  std::printf("  mpc / tvlqr wall time per simulated second: %.2f; targets: mean <= 10 ms, p99 <= 25 ms, "
-              "mpc >= 2x real time\n",
-              best_lqr.real_time_factor / q.real_time_factor);
+              entries[0].best.duration_s, rounds);
+  std::printf("  mpc: horizon %.2f s, %.0f Hz updates; solver structured (planner's IPM) or riccati (its own)\n",
+              structured.mpc.horizon_s, structured.mpc.update_hz);
+  for (const Entry& e : entries) {
+    const tw::TrackingMetrics& q = e.best;
+    std::printf("  %-12s %7.1fx real time  wall time vs tvlqr %5.2f  max alt dev %.3f mm  max V err %.4f m/s",
+                e.name, q.real_time_factor, entries[0].best.real_time_factor / q.real_time_factor,
+                1e3 * q.max_alt_dev_m, q.max_speed_err_mps);
+    if (q.mpc_solves > 0) {
+      std::printf("\n  %-12s %ld solves: mean %.3f ms, p99 %.3f ms, max %.3f ms, %.1f iterations, %ld fallbacks, "
+                  "limits active in %.1f%%",
+                  "", q.mpc_solves, q.mpc_solve_mean_ms, q.mpc_solve_p99_ms, q.mpc_solve_max_ms, q.mpc_iterations_mean,
+                  q.mpc_fallbacks, 100 * q.mpc_active_fraction);
+    }
+    std::printf("\n");
+  }
+  std::printf("  targets: mean <= 10 ms, p99 <= 25 ms, mpc >= 2x real time\n");
   return messages.warningCount() > 0 ? 1 : 0;
 }

@@ -7,7 +7,7 @@
 //                weights: {along_m, cross_m, speed_mps, normal_speed_mps, iw_deg, iw_rate_dps,
 //                          theta_deg, theta_rate_dps, thrust_N, torque_Nm},
 //                mpc: {horizon_s, update_hz, thrust_rate_Nps, torque_rate_Nmps, alpha_e_max_deg,
-//                      speed_margin_mps, soft_weight, soft_linear, max_iter, time_budget_ms, warm_start,
+//                      speed_margin_mps, soft_weight, soft_linear, solver, max_iter, time_budget_ms, warm_start,
 //                      ancillary_feedback}
 //                     (read for any type, so that a batch's --controllers can add mpc),
 //                library: path.so (plugin only; relative to the file's folder),
@@ -69,6 +69,9 @@ void readMpc(YamlMap m, MpcSettings* s) {
   s->speed_margin_mps = m.number("speed_margin_mps", s->speed_margin_mps, 0, 1000);
   s->soft_weight = m.number("soft_weight", s->soft_weight, 1e-6, 1e9);
   s->soft_linear = m.number("soft_linear", s->soft_linear, 0, 1e9);
+  const std::string solver =
+      m.string("solver", s->solver == MpcSolver::Riccati ? "riccati" : "structured", {"structured", "riccati"});
+  s->solver = solver == "riccati" ? MpcSolver::Riccati : MpcSolver::Structured;
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 0, 1000));
   s->time_budget_ms = m.number("time_budget_ms", s->time_budget_ms, 0, 60000);
   s->warm_start = m.boolean("warm_start", s->warm_start);

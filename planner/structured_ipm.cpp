@@ -266,6 +266,37 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
 }
 
 template <int NX, int NE>
+bool StructuredIpm<NX, NE>::refreshBounds(StageProgram& prog, std::string* error) {
+  Work& w = *w_;
+  auto fail = [&](const std::string& what) {
+    if (error) *error = what;
+    return false;
+  };
+  if (w.xl.empty() && w.gl.empty()) return fail("refreshBounds before setup");
+  if (!prog.bounds(w.xl.data(), w.xu.data(), w.gl.data(), w.gu.data())) return fail("bounds callback failed");
+  // the KKT layout depends on which bounds exist and which rows are equalities: those must not change
+  for (int i = 0; i < w.n; ++i) {
+    const bool fixed = w.xl[i] == w.xu[i];
+    if (w.xl[i] > w.xu[i]) return fail("variable " + std::to_string(i) + " has empty bounds");
+    if (fixed != static_cast<bool>(w.fixed[i]) ||
+        (!fixed && ((w.xl[i] > -kNoBound) != static_cast<bool>(w.has_xl[i]) ||
+                    (w.xu[i] < kNoBound) != static_cast<bool>(w.has_xu[i])))) {
+      return fail("variable " + std::to_string(i) + " changed the kind of its bounds");
+    }
+  }
+  for (int r = 0; r < w.m; ++r) {
+    const bool eq = w.gl[r] == w.gu[r];
+    if (w.gl[r] > w.gu[r]) return fail("row " + std::to_string(r) + " has empty bounds");
+    if (eq != static_cast<bool>(w.eq[r]) ||
+        (!eq && ((w.gl[r] > -kNoBound) != static_cast<bool>(w.has_gl[r]) ||
+                 (w.gu[r] < kNoBound) != static_cast<bool>(w.has_gu[r])))) {
+      return fail("row " + std::to_string(r) + " changed the kind of its bounds");
+    }
+  }
+  return true;
+}
+
+template <int NX, int NE>
 StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* point, bool warm_start) {
   using clock = std::chrono::steady_clock;
   Work& w = *w_;
@@ -790,5 +821,6 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
 template class StructuredIpm<6, 2>;
 template class StructuredIpm<2, 2>;
 template class StructuredIpm<2, 1>;  // P1: (tau_k, E_k) and the dynamics row per stage
+template class StructuredIpm<14, 10>;  // the MPC horizon: 10 states and 4 inputs, 10 dynamics rows per stage
 
 }  // namespace tiltwing

@@ -98,6 +98,9 @@ class StructuredIpm {
 
   /// Reads the structure of `prog`; false (with `error`) if it is not stage-wise as declared.
   bool setup(StageProgram& prog, std::string* error);
+  /// Re-reads the bounds of the program set up (a receding horizon's change between solves); false (with
+  /// `error`) if a bound appeared, vanished or changed kind, which needs setup() again.
+  bool refreshBounds(StageProgram& prog, std::string* error);
   /// Solves from `point` if it is valid and `warm`, else from prog.startingPoint(); `point` returns the
   /// final primal-dual point.
   StructuredIpmResult solve(StageProgram& prog, IpmPoint* point, bool warm);

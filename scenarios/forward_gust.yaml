@@ -103,6 +103,7 @@ controller:
     speed_margin_mps: 2    #   soft V <= V_bar + this
     soft_weight: 1000      #   cost of a soft-limit violation: quadratic per (deg or m/s)^2
     soft_linear: 100       #   and linear per deg or m/s
+    solver: structured     #   the planner's structured IPM, or riccati (the horizon's own Riccati IPM)
     max_iter: 30           #   interior-point iterations per solve
     time_budget_ms: 25     #   a solve that fails or takes longer flies tvlqr until the next update
     warm_start: true       #   from the previous solution shifted by one update

@@ -86,8 +86,11 @@ class LqHorizon {
   Stage& stage(int k) { return st_[k]; }
   const Stage& stage(int k) const { return st_[k]; }
   MatXX& terminalP() { return p_; }
+  const MatXX& terminalP() const { return p_; }
   VecX& terminalLinear() { return pl_; }
+  const VecX& terminalLinear() const { return pl_; }
   VecX& initialState() { return x0_; }
+  const VecX& initialState() const { return x0_; }
 
   /// Solution (or the last iterate): state z_k (k = 0 .. N), input u_k, slack and multiplier of stage k.
   const VecX& state(int k) const { return z_[k]; }
@@ -161,7 +164,10 @@ class LqHorizon {
         return res;
       }
       if (!factorize()) {
-        res.status = SolveStatus::NumericalError;
+        // near the solution lambda / s grows without bound and the Riccati factor can break down; with
+        // complementarity and feasibility already converged the point is usable, short of the step test
+        const bool converged = mu <= set.tol_mu && infeas <= set.tol_feas;
+        res.status = converged ? SolveStatus::Inaccurate : SolveStatus::NumericalError;
         return res;
       }
       // predictor: the affine-scaling direction (target complementarity 0)

@@ -1,5 +1,6 @@
 // mpc: receding-horizon tracking of the plan. At each update (MpcSettings::update_hz) it solves an LQ
-// horizon problem (sim/lq_horizon.h) from the measured state: the tvlqr linearisation about the plan
+// horizon problem (sim/lq_horizon.h holds its data) from the measured state, with the planner's structured
+// interior-point method (sim/structured_horizon.h) or the horizon's own Riccati IPM: the tvlqr linearisation about the plan
 // (sim/plan_linearisation.h) composed over one update, tvlqr's Bryson cost plus an input-rate cost, the
 // thrust and torque limits as hard bounds, alpha_e and V linearised about the plan as soft limits, and
 // tvlqr's cost-to-go as the terminal cost. The first correction is held until the next update (with
@@ -14,6 +15,7 @@
 #include "sim/aerodynamics.h"
 #include "sim/lq_horizon.h"
 #include "sim/plan_linearisation.h"
+#include "sim/structured_horizon.h"
 #include "sim/tracking_metrics.h"
 
 namespace tiltwing {
@@ -27,6 +29,7 @@ constexpr int kZ = kTrackStates + kTrackInputs;
 constexpr int kU = kTrackInputs + 2;
 constexpr int kC = 10;
 using Horizon = LqHorizon<kZ, kU, kC>;
+using StructuredSolver = StructuredHorizon<kZ, kU, kC>;
 constexpr double kActiveSlack = 1e-3;  // a row with slack below this (scaled units) is active
 
 // one update interval of the plan: the model composed over its ticks and its limits
@@ -56,7 +59,10 @@ class MpcFlight : public ControllerFlight {
  private:
   void update(size_t tick, const double e[kTrackStates]);
   const MpcController& c_;
-  Horizon qp_;
+  Horizon qp_;                  // the problem's data, and the Riccati solver
+  std::unique_ptr<StructuredSolver> structured_;  // the structured solver (null: riccati)
+  const Horizon::VecU& input(int k) const { return structured_ ? structured_->input(k) : qp_.input(k); }
+  const Horizon::VecC& slack(int k) const { return structured_ ? structured_->slack(k) : qp_.slack(k); }
   bool have_ = false;           // a solution to warm-start from
   bool fallback_ = false;       // this update flies tvlqr
   double du_[2] = {0, 0};       // the held correction [N, N m]
@@ -248,6 +254,16 @@ MpcFlight::MpcFlight(const MpcController& c) : c_(c), qp_(c.stages_) {
   }
   qp_.terminalP().setZero();
   qp_.terminalLinear().setZero();
+  if (ms.solver == MpcSolver::Structured) {
+    // warm starts from the shifted solution: a small push into the interior, as the Riccati solver's floor
+    StructuredIpmSettings is;
+    is.warm_push = 1e-2;
+    is.warm_mu = 1e-4;
+    structured_ = std::make_unique<StructuredSolver>();
+    std::string error;
+    // the layout is fixed by the sizes alone; a failure here is a programming error, flown as fallbacks
+    if (!structured_->setup(qp_, is, &error)) structured_.reset();
+  }
 }
 
 void MpcFlight::update(size_t tick, const double e[kTrackStates]) {
@@ -289,17 +305,32 @@ void MpcFlight::update(size_t tick, const double e[kTrackStates]) {
   z0(kTrackStates) = prev_[0];
   z0(kTrackStates + 1) = prev_[1];
 
-  LqHorizonSettings ls;
-  ls.max_iter = ms.max_iter;
-  ls.time_budget_s = ms.time_budget_ms * 1e-3;
   const bool warm = ms.warm_start && have_;
-  if (warm) qp_.shift();
-  const LqHorizonResult res = qp_.solve(ls, warm);
+  SolveStatus status = SolveStatus::NumericalError;
+  bool timed_out = false;
+  int iterations = 0;
+  if (ms.solver == MpcSolver::Structured) {
+    if (structured_) {
+      const StructuredHorizonResult res = structured_->solve(warm, ms.time_budget_ms * 1e-3, ms.max_iter);
+      status = res.status;
+      timed_out = res.timed_out;
+      iterations = res.iterations;
+    }
+  } else {
+    LqHorizonSettings ls;
+    ls.max_iter = ms.max_iter;
+    ls.time_budget_s = ms.time_budget_ms * 1e-3;
+    if (warm) qp_.shift();
+    const LqHorizonResult res = qp_.solve(ls, warm);
+    status = res.status;
+    timed_out = res.timed_out;
+    iterations = res.iterations;
+  }
   const double ms_taken = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (times_ms_.size() < times_ms_.capacity()) times_ms_.push_back(ms_taken);
-  iterations_ += res.iterations;
+  iterations_ += iterations;
   const bool overran = ms.time_budget_ms > 0 && ms_taken > ms.time_budget_ms;
-  if (!usable(res.status) || res.timed_out || overran) {
+  if (!usable(status) || timed_out || overran) {
     fallback_ = true;
     have_ = false;  // the next update starts cold
     ++fallbacks_;
@@ -307,16 +338,16 @@ void MpcFlight::update(size_t tick, const double e[kTrackStates]) {
   }
   fallback_ = false;
   have_ = true;
-  const Horizon::VecU& u0 = qp_.input(0);
+  const Horizon::VecU& u0 = input(0);
   du_[0] = u0(0) * c.scale_[0];
   du_[1] = u0(1) * c.scale_[1];
   prev_[0] = u0(0);
   prev_[1] = u0(1);
   bool active = false;
   for (int k = 0; k < n && !active; ++k) {
-    const Horizon::VecC& s = qp_.slack(k);
+    const Horizon::VecC& s = slack(k);
     for (int i = 0; i < 4; ++i) active = active || s(i) < kActiveSlack;
-    const Horizon::VecU& u = qp_.input(k);
+    const Horizon::VecU& u = input(k);
     active = active || u(2) > kActiveSlack || u(3) > kActiveSlack;
   }
   active_ += active;

@@ -4,6 +4,10 @@
 
 namespace tiltwing {
 
+/// The horizon problem's solver: the planner's structured interior-point method, or the MPC's own
+/// Riccati interior-point method (sim/lq_horizon.h), kept as the second, independent solver.
+enum class MpcSolver { Structured, Riccati };
+
 /// MPC settings. The tracking cost is ControllerSettings::weights (as tvlqr's); these add the horizon,
 /// the input-rate cost, the limits and the solver's budget.
 struct MpcSettings {
@@ -16,6 +20,7 @@ struct MpcSettings {
   double speed_margin_mps = 2;     // V <= V_bar + this (the forward plan ends at V_bar itself)
   double soft_weight = 1000;       // alpha_e and V are soft: quadratic cost per (deg or m/s)^2 of violation
   double soft_linear = 100;        // and linear cost per deg or m/s (exact penalty), so the QP stays feasible
+  MpcSolver solver = MpcSolver::Structured;  // `structured` or `riccati`
   int max_iter = 30;               // interior-point iterations per update; 0 forces the fallback (tests)
   double time_budget_ms = 25;      // wall-clock budget of one solve; over it the fallback applies.
                                    // 0: none (runs then do not depend on the machine's load)

@@ -4,6 +4,7 @@ add_executable(sim_tests
   aircraft_loader_test.cpp
   controller_registry_test.cpp
   lq_horizon_test.cpp
+  structured_horizon_test.cpp
   model_perturbation_test.cpp
   mpc_controller_test.cpp
   mujoco_test_env.cpp
