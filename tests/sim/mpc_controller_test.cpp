@@ -9,40 +9,22 @@
 #include <gtest/gtest.h>
 
 #include "paper_reference.h"
-#include "sim/aircraft_loader.h"
 #include "sim/simulator.h"
+#include "tests/sim/aircraft_model_test.h"
 
 namespace tiltwing {
 namespace {
 
-const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
-
-class MpcControllerTest : public ::testing::Test {
+class MpcControllerTest : public AircraftModelTest {
  protected:
-  static void SetUpTestSuite() {
-    model_ = loadModel(kModel).release();
-    params_ = readAircraftParams(model_, kModel);
-  }
-  static void TearDownTestSuite() {
-    mj_deleteModel(model_);
-    model_ = nullptr;
-  }
-  SimResult run(const Plan& plan, ControllerSettings c, const WindSettings& wind = {}) {
-    SimSettings s;
-    s.initial_tilt_rate = 0;
-    return simulate(model_, params_, plan, s, wind, c);
-  }
+  static SimResult run(const Plan& plan, ControllerSettings c, const WindSettings& wind = {}) { return fly(plan, c, wind); }
   static ControllerSettings settings(const char* type) {
     ControllerSettings c;
     c.type.name = type;
     c.mpc.time_budget_ms = 0;  // deterministic: no fallback from the machine's load
     return c;
   }
-  static mjModel* model_;
-  static AircraftParams params_;
 };
-mjModel* MpcControllerTest::model_ = nullptr;
-AircraftParams MpcControllerTest::params_;
 
 void print(const char* name, const TrackingMetrics& m) {
   std::printf("%-22s %-6s alt %.3f m, V err %.3f m/s, ae %.2f deg, solves %ld (mean %.3f ms, p99 %.3f ms, max %.3f ms, "

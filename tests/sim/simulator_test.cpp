@@ -12,35 +12,21 @@
 #include "sim/aircraft_loader.h"
 #include "sim/plan_consistency.h"
 #include "sim/simulator.h"
+#include "tests/sim/aircraft_model_test.h"
 #include "tests/support/cli_harness.h"
 
 namespace tiltwing {
 namespace {
 
-const std::string kModel = std::string(TILTWING_SOURCE_DIR) + "/models/vahana.xml";
 
-class SimulatorTest : public ::testing::Test {
+class SimulatorTest : public AircraftModelTest {
  protected:
-  static void SetUpTestSuite() {
-    model_ = loadModel(kModel).release();
-    params_ = readAircraftParams(model_, kModel);
-  }
-  static void TearDownTestSuite() {
-    mj_deleteModel(model_);
-    model_ = nullptr;
-  }
-  // integrated plans start at rest in tilt (Omega_0 = 0), like the scenarios
-  SimResult run(const Plan& plan, ControllerType type, const WindSettings& wind = {}, SimSettings s = {}) {
-    if (std::isnan(s.initial_tilt_rate)) s.initial_tilt_rate = 0;
+  static SimResult run(const Plan& plan, ControllerType type, const WindSettings& wind = {}, SimSettings s = {}) {
     ControllerSettings c;
     c.type = type;
-    return simulate(model_, params_, plan, s, wind, c);
+    return fly(plan, c, wind, s);
   }
-  static mjModel* model_;
-  static AircraftParams params_;
 };
-mjModel* SimulatorTest::model_ = nullptr;
-AircraftParams SimulatorTest::params_;
 
 void print(const char* name, const TrackingMetrics& m) {
   std::printf("%-28s %-9s alt %.3f m, path rms %.3f m, V err %.3f m/s, final V %.3f, ae %.1f deg, sat %.3f, "
