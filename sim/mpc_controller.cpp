@@ -36,7 +36,9 @@ constexpr double kActiveSlack = 1e-3;  // a row with slack below this (scaled un
 struct Knot {
   using Row = Eigen::Matrix<double, 1, kTrackStates>;
   TrackStateMat a = TrackStateMat::Identity();  // composed transition over the interval
-  TrackStateMat q = TrackStateMat::Zero();      // summed state cost over the interval
+  TrackStateMat q = TrackStateMat::Zero();      // the interval's state cost on its first state,
+  TrackInputMat m = TrackInputMat::Zero();      // its cross term with the held correction and
+  TrackInputCost rq = TrackInputCost::Zero();   // the correction's own share of the state cost
   TrackInputMat b = TrackInputMat::Zero();      // response to a correction held over the interval
   TrackStateMat p = TrackStateMat::Zero();      // tvlqr cost-to-go at the knot's first tick
   double du_lo[2] = {0, 0}, du_hi[2] = {0, 0};  // correction bounds: the range minus the feedforward
@@ -68,6 +70,7 @@ class MpcFlight : public ControllerFlight {
   double du_[2] = {0, 0};       // the held correction [N, N m]
   Eigen::Matrix<double, kTrackStates, 1> xhat_ = Eigen::Matrix<double, kTrackStates, 1>::Zero();  // predicted error
   double prev_[2] = {0, 0};     // the previous update's correction, scaled (input-rate cost)
+  Eigen::Matrix2d r_base_ = Eigen::Matrix2d::Identity();  // the correction's input and rate cost, scaled
   std::vector<double> times_ms_;
   long fallbacks_ = 0, active_ = 0, iterations_ = 0;
 };
@@ -166,12 +169,18 @@ bool MpcController::design(const mjModel* m, double t_end, std::string* message)
       kn.du_lo[i] = -INFINITY;
       kn.du_hi[i] = INFINITY;
     }
-    // the interval's ticks; past the plan's last tick its model repeats
+    kn.m.setZero();
+    kn.rq.setZero();
+    // the interval's ticks; past the plan's last tick its model repeats. Tick i's state is
+    // a z_0 + b u for the held correction u, so its cost is priced exactly, not at the first state
     for (size_t i = 0; i < n; ++i) {
       const size_t k = std::min(j * n + i, ticks_ - 1);
+      const TrackStateMat qa = lin.q[k] * kn.a;
+      kn.q += kn.a.transpose() * qa;
+      kn.m += qa.transpose() * kn.b;
+      kn.rq += kn.b.transpose() * lin.q[k] * kn.b;
       kn.b = lin.a[k] * kn.b + lin.b[k];
       kn.a = lin.a[k] * kn.a;
-      kn.q += lin.q[k];
       const ReferenceSample r = ref_.at(t0_ + (j * n + i) * h);
       const double ff[2] = {r.thrust, r.torque};
       for (int u = 0; u < 2; ++u) {
@@ -238,7 +247,8 @@ MpcFlight::MpcFlight(const MpcController& c) : c_(c), qp_(c.stages_) {
     g.m.block<2, 2>(kTrackStates, 0) = -s;
     g.r.setZero();
     // the cost of a correction held over n ticks, in scaled inputs: n (u / scale)^2 per input
-    g.r.block<2, 2>(0, 0) = n * Eigen::Matrix2d::Identity() + s;
+    r_base_ = n * Eigen::Matrix2d::Identity() + s;
+    g.r.block<2, 2>(0, 0) = r_base_;
     g.r(2, 2) = g.r(3, 3) = ms.soft_weight;
     g.rl.setZero();
     g.rl(2) = g.rl(3) = ms.soft_linear;
@@ -280,6 +290,9 @@ void MpcFlight::update(size_t tick, const double e[kTrackStates]) {
     g.a.block<kTrackStates, kTrackStates>(0, 0) = kn.a;
     for (int u = 0; u < 2; ++u) g.b.block<kTrackStates, 1>(0, u) = kn.b.col(u) * c.scale_[u];
     g.q.block<kTrackStates, kTrackStates>(0, 0) = kn.q;
+    const Eigen::DiagonalMatrix<double, 2> scale(c.scale_[0], c.scale_[1]);
+    g.m.block<kTrackStates, 2>(0, 0) = kn.m * scale;
+    g.r.block<2, 2>(0, 0) = r_base_ + scale * kn.rq * scale;
     for (int u = 0; u < 2; ++u) {
       g.e(2 * u) = kn.du_hi[u] / c.scale_[u];
       g.e(2 * u + 1) = -kn.du_lo[u] / c.scale_[u];
