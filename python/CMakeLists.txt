@@ -57,7 +57,9 @@ set_target_properties(tiltwing_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${TILTWING_PYTHON_DIR}/tiltwing)
 
 # the pure-Python part of the package beside the extension (configure_file: copied again when edited)
-configure_file(tiltwing/__init__.py ${TILTWING_PYTHON_DIR}/tiltwing/__init__.py COPYONLY)
+foreach(py __init__.py cluster.py)
+  configure_file(tiltwing/${py} ${TILTWING_PYTHON_DIR}/tiltwing/${py} COPYONLY)
+endforeach()
 
 # for tests/python: the package is there to import
 set(TILTWING_PYTHON_DIR ${TILTWING_PYTHON_DIR} PARENT_SCOPE)

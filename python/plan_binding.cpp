@@ -1,6 +1,11 @@
 // tiltwing.Plan, tiltwing.plan and tiltwing.read_plan: the planning stage of `tiltwing plan`
 // (eval/plan_stage.h) and plan.csv (planner/plan_csv.h), with the plan's columns as NumPy views.
+#include <iterator>
 #include <memory>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
 
 #include "eval/plan_stage.h"
 #include "eval/summary.h"
@@ -44,6 +49,9 @@ const PlanColumn kPlanColumns[] = {
     {"tau", &Plan::tau, "Virtual input tau [N]."},
 };
 
+// the layout of a pickled Plan; raised when the tuple changes, so an old pickle is refused with a message
+constexpr int kPlanStateVersion = 1;
+
 // the plan's own objective: the refinement's when it made the plan, else P1's
 double finalObjective(const PlanResult& r) { return r.refined ? r.refinement.objective : r.p1_objective; }
 
@@ -74,6 +82,38 @@ void bindPlan(py::module_& m) {
       .def(
           "write_csv", [](const PlanHandle& p, const std::string& path) { writePlanCsv(p.plan, path); },
           py::arg("path"), "Writes plan.csv (angles in degrees), atomically.")
+      // pickling, so that a plan can travel to the workers of a Dask cluster (tiltwing/cluster.py): every
+      // column to the bit (plan.csv rounds to 10 digits), the summary as JSON text, the iterations
+      .def(py::pickle(
+          [](const PlanHandle& p) {
+            py::list columns;
+            for (const PlanColumn& c : kPlanColumns) columns.append(py::cast(p.plan.*c.member));
+            py::list iterations;
+            for (const IterationPoint& it : p.iterations) {
+              iterations.append(py::make_tuple(it.outer, it.inner, it.objective, it.tube_width_max_deg));
+            }
+            return py::make_tuple(kPlanStateVersion, p.source, p.summary.dump(), columns, iterations);
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 5 || state[0].cast<int>() != kPlanStateVersion) {
+              throw py::value_error("not the pickled state of this version's tiltwing.Plan");
+            }
+            auto h = std::make_shared<PlanHandle>();
+            h->source = state[1].cast<std::string>();
+            h->summary = nlohmann::json::parse(state[2].cast<std::string>());
+            const py::list columns = state[3].cast<py::list>();
+            if (columns.size() != std::size(kPlanColumns)) throw py::value_error("a pickled Plan with the wrong columns");
+            size_t i = 0;
+            for (const PlanColumn& c : kPlanColumns) h->plan.*c.member = columns[i++].cast<std::vector<double>>();
+            for (const PlanColumn& c : kPlanColumns) {
+              if ((h->plan.*c.member).size() != h->plan.s.size()) throw py::value_error("a pickled Plan with ragged columns");
+            }
+            for (const py::handle it : state[4].cast<py::list>()) {
+              const py::tuple t = it.cast<py::tuple>();
+              h->iterations.push_back({t[0].cast<int>(), t[1].cast<int>(), t[2].cast<double>(), t[3].cast<double>()});
+            }
+            return h;
+          }))
       .def("__repr__", [](const PlanHandle& p) {
         return "<tiltwing.Plan " + std::to_string(p.plan.size()) + " points, " + p.source + ">";
       });

@@ -54,6 +54,12 @@ void bindScenario(py::module_& m) {
                              "One-line description of the wind (section wind), e.g. 'calm'.")
       .def_property_readonly("has_batch", [](const Scenario& s) { return s.batch.present; },
                              "True if the scenario has a batch section (needed by batch()).")
+      .def_property_readonly(
+          "batch_samples", [](const Scenario& s) { return s.batch.present ? py::cast(s.batch.samples) : py::object(py::none()); },
+          "batch.samples: the samples tiltwing.batch flies by default; None without a batch section.")
+      .def_property_readonly(
+          "batch_seed", [](const Scenario& s) { return s.batch.present ? py::cast(s.batch.seed) : py::object(py::none()); },
+          "batch.seed: the batch seed tiltwing.batch uses by default; None without a batch section.")
       .def("__repr__", [](const Scenario& s) { return "<tiltwing.Scenario " + s.name + " from " + s.file + ">"; });
 
   m.def(
