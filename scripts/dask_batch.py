@@ -11,20 +11,37 @@ usage: dask_batch.py SCENARIO --samples N [--seed S] [--shard-size M] [--control
                      [--scheduler ADDRESS | --local-workers W] [--tiltwing PATH] [--band B] --out DIR
 """
 import argparse
+import functools
 import json
 import os
 import subprocess
 import sys
-import time
-import uuid
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 import merge_batch  # noqa: E402  (scripts/ is not a package)
 
-# tiltwing batch's exit codes that still leave a complete batch.csv: 0 done, 1 a failure-rate gate
-COMPLETE = (0, 1)
-STDERR_TAIL = 2000
+
+def _load_cluster():
+    """python/tiltwing/cluster.py, the shard logic shared with tiltwing.batch(..., client=...), from this
+    checkout's sources: it needs only the standard library, so the script runs without the built package."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("tiltwing_cluster", os.path.join(REPO, "python", "tiltwing",
+                                                                                   "cluster.py"))
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+cluster = _load_cluster()
+try:
+    # the shard task by value: the workers need the tiltwing binary only, not this module
+    import cloudpickle
+    cloudpickle.register_pickle_by_value(cluster)
+except (ImportError, AttributeError):
+    pass
 
 
 def parse_args(argv):
@@ -70,33 +87,13 @@ def shard_command(a, first, count):
     return cmd
 
 
-def die_with_parent():
-    """In the child, before exec: SIGTERM tiltwing if its worker goes away (a cluster closed on Ctrl-C)."""
-    import ctypes
-    import signal
-    try:
-        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG, Linux only
-    except (OSError, AttributeError):
-        pass
-
-
-def run_shard(first, cmd):
-    """Runs one shard on a worker; returns (first, exit code, stderr tail). Runs wherever Dask puts it."""
-    # the progress bar on stderr is mostly carriage returns: keep only the tail for error reports
-    try:
-        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, preexec_fn=die_with_parent)
-    except OSError as e:  # e.g. no binary at that path on this worker
-        return first, 127, f"{cmd[0]}: {e}"
-    return first, r.returncode, r.stderr.decode(errors="replace")[-STDERR_TAIL:]
-
-
 def plan(a):
     """Plans once, so that every shard flies the same plan; returns False (with a message) on failure."""
     r = subprocess.run([a.tiltwing, "plan", a.scenario, "--out", os.path.join(a.out, "plan")],
                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     if r.returncode != 0:
         sys.stderr.write(f"dask_batch: tiltwing plan {a.scenario} exited {r.returncode}:\n"
-                         f"{r.stderr.decode(errors='replace')[-STDERR_TAIL:]}\n")
+                         f"{r.stderr.decode(errors='replace')[-cluster.STDERR_TAIL:]}\n")
         return False
     return True
 
@@ -111,48 +108,12 @@ def batch_seed(a, first):
 
 
 def fly(client, a):
-    """Submits every shard, retries a failed one once, reports progress; returns the failures."""
-    from distributed import as_completed
-
-    shards = [(k, min(a.shard_size, a.samples - k)) for k in range(0, a.samples, a.shard_size)]
-    size = dict(shards)
-    # keys unique to this run: a shared scheduler would hand another run's result for a repeated key
-    run_id = uuid.uuid4().hex[:8]
-    futures = [client.submit(run_shard, k, shard_command(a, k, n), pure=False, key=f"shard_{k}-{run_id}")
-               for k, n in shards]
-    first_of = {f.key: k for f, (k, _) in zip(futures, shards)}
-    tries = {k: 1 for k, _ in shards}
-    failed, done, flown, t0 = [], 0, 0, time.time()
-    queue = as_completed(futures)
-    try:
-        for fut in queue:
-            try:
-                first, code, err = fut.result()
-            except Exception as e:  # the task itself failed, e.g. its worker died (KilledWorker)
-                first, code, err = first_of[fut.key], -1, repr(e)
-            if code not in COMPLETE:
-                if tries[first] == 1:
-                    tries[first] = 2
-                    sys.stderr.write(f"dask_batch: shard {first} exited {code}; retrying once\n")
-                    retry = client.submit(run_shard, first, shard_command(a, first, size[first]), pure=False,
-                                          key=f"shard_{first}-{run_id}-retry")
-                    first_of[retry.key] = first
-                    futures.append(retry)
-                    queue.add(retry)
-                    continue
-                failed.append((first, code, err))
-            done += 1
-            flown += size[first] if code in COMPLETE else 0
-            dt = time.time() - t0
-            eta = dt / max(flown, 1) * (a.samples - flown)
-            sys.stderr.write(f"dask_batch: {done}/{len(shards)} shards, {flown}/{a.samples} samples, "
-                             f"{dt:.0f} s elapsed, ETA {eta:.0f} s\n")
-    except KeyboardInterrupt:
-        # drops the pending shards; running ones stop with a local cluster's workers (die_with_parent)
-        sys.stderr.write("dask_batch: interrupted, cancelling the shards\n")
-        client.cancel(futures)
-        raise
-    return shards, failed
+    """Flies every shard as a tiltwing batch process (tiltwing.cluster: one retry, progress); returns the
+    shards and the failures as (first, exit code, stderr tail)."""
+    shards = cluster.split(a.samples, 0, a.shard_size)
+    task = cluster.CliShard(functools.partial(shard_command, a))
+    _, failed = cluster.fly_shards(client, shards, task, cluster.cli_shard_done)
+    return shards, [v if isinstance(v, tuple) else (k, -1, v) for k, v in failed]
 
 
 def main(argv):
@@ -167,16 +128,16 @@ def main(argv):
         return 3
     from distributed import Client, LocalCluster
 
-    cluster = None
+    local = None
     try:
         if a.scheduler:
             client = Client(a.scheduler)
         else:
             # one thread per worker: each shard is one single-threaded tiltwing process; the HTTP
             # server on any free port, as several clusters may share the machine
-            cluster = LocalCluster(n_workers=a.local_workers or os.cpu_count(), threads_per_worker=1, processes=True,
+            local = LocalCluster(n_workers=a.local_workers or os.cpu_count(), threads_per_worker=1, processes=True,
                                    dashboard_address=":0")
-            client = Client(cluster)
+            client = Client(local)
         try:
             shards, failed = fly(client, a)
         finally:
@@ -184,8 +145,8 @@ def main(argv):
     except KeyboardInterrupt:
         return 130
     finally:
-        if cluster is not None:
-            cluster.close()
+        if local is not None:
+            local.close()
     if failed:
         for first, code, err in sorted(failed):
             sys.stderr.write(f"dask_batch: shard {first} (samples {first}..) failed twice, exit {code}; "

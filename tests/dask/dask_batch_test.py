@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """scripts/dask_batch.py end to end on a LocalCluster of 2 workers: the merged batch.csv equals one
 `tiltwing batch` of the same plan row for row, a shard that fails once is retried, and a shard that
-always fails is reported without a merged file. Exits 77 (ctest's skip) when distributed is missing.
+always fails is reported without a merged file. With --python DIR (the built package), also
+tiltwing.batch(..., client=...) on a LocalCluster of 2 workers: its batch.csv equals, to the byte, the
+local tiltwing.batch's and the CLI's on the same plan, and so does a sample range (an array job's).
+Exits 77 (ctest's skip) when distributed is missing.
 
-usage: dask_batch_test.py TILTWING_BINARY
+usage: dask_batch_test.py TILTWING_BINARY [--python BUILD_PYTHON_DIR]
 """
 import os
 import subprocess
@@ -44,6 +47,77 @@ def wrapper(path, real, body):
     return path
 
 
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def package_client(binary, python_dir, tmp):
+    """tiltwing.batch with client= on 2 local workers against the local call and the CLI, byte for byte."""
+    sys.path.insert(0, python_dir)
+    os.environ["PYTHONPATH"] = python_dir + os.pathsep + os.environ.get("PYTHONPATH", "")  # for the workers
+    import numpy as np
+    import tiltwing
+    from distributed import Client, LocalCluster
+
+    sc = tiltwing.load_scenario(SCENARIO)
+    plan = tiltwing.plan(sc)
+    plan_csv = os.path.join(tmp, "client_plan.csv")
+    plan.write_csv(plan_csv)
+    local = tiltwing.batch(sc, plan, samples=5, seed=3, threads=1)
+    local.write_csv(os.path.join(tmp, "client_local.csv"))
+    cli = subprocess.run([binary, "batch", SCENARIO, "--plan", plan_csv, "--seed", "3", "--samples", "5",
+                          "--threads", "1", "--no-figures", "--out", os.path.join(tmp, "client_cli")],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    check(cli.returncode == 0, f"the CLI reference batch exits 0 (got {cli.returncode})", cli.stderr.decode()[-1000:])
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
+            Client(cluster) as client:
+        t0 = time.time()
+        spread = tiltwing.batch(sc, plan, samples=5, seed=3, client=client, shard_size=2)
+        print(f"time: tiltwing.batch(client=) of 5 samples in 3 shards {time.time() - t0:.1f} s")
+        spread.write_csv(os.path.join(tmp, "client_dask.csv"))
+        check(len(spread.shards) == 3, f"5 samples in shards of 2 make 3 shards (got {spread.shards})")
+        check(read_bytes(os.path.join(tmp, "client_dask.csv")) == read_bytes(os.path.join(tmp, "client_local.csv")),
+              "tiltwing.batch(client=)'s batch.csv is the local tiltwing.batch's, byte for byte")
+        # the CLI flew plan.csv (10 digits): the package's plan read back from it, for the same bytes
+        from_csv = tiltwing.batch(sc, tiltwing.read_plan(plan_csv), samples=5, seed=3, client=client, shard_size=3)
+        from_csv.write_csv(os.path.join(tmp, "client_dask_csvplan.csv"))
+        if cli.returncode == 0:
+            check(read_bytes(os.path.join(tmp, "client_dask_csvplan.csv")) ==
+                  read_bytes(os.path.join(tmp, "client_cli", "batch.csv")),
+                  "tiltwing.batch(client=) on the CLI's plan.csv writes the CLI's batch.csv, byte for byte")
+        check(spread.controllers == local.controllers, f"the same controllers ({spread.controllers})")
+        same = all(np.array_equal(spread.samples[c][k], local.samples[c][k]) if k != "status"
+                   else spread.samples[c][k] == local.samples[c][k]
+                   for c in local.controllers for k in local.samples[c])
+        check(same and set(spread.samples["tvlqr"]) == set(local.samples["tvlqr"]),
+              "its samples arrays equal the local Batch's, to the bit")
+        # an array job's range: samples 2..4 on the cluster are the local call's rows for them
+        part = tiltwing.batch(sc, plan, samples=3, seed=3, first_sample=2, client=client, shard_size=2)
+        part_local = tiltwing.batch(sc, plan, samples=3, seed=3, first_sample=2, threads=1)
+        part.write_csv(os.path.join(tmp, "part_dask.csv"))
+        part_local.write_csv(os.path.join(tmp, "part_local.csv"))
+        check(read_bytes(os.path.join(tmp, "part_dask.csv")) == read_bytes(os.path.join(tmp, "part_local.csv")),
+              "a sample range (first_sample=2) on the cluster equals the local range, byte for byte")
+        whole = read_bytes(os.path.join(tmp, "client_local.csv")).decode().splitlines()
+        check(read_bytes(os.path.join(tmp, "part_dask.csv")).decode().splitlines()[1:] == whole[1 + 2 * 2:],
+              "the range's rows are the whole batch's rows of samples 2..4")
+        # bad input: clear errors before anything is submitted
+        for kwargs, error, what in (({"threads": 2}, ValueError, "threads with client="),
+                                    ({"shard_size": 0}, ValueError, "shard_size 0"),
+                                    ({"samples": 0}, ValueError, "samples 0")):
+            try:
+                tiltwing.batch(sc, plan, client=client, **{"samples": 2, **kwargs})
+                check(False, f"{what} raises {error.__name__}")
+            except error as e:
+                check(True, f"{what} raises {error.__name__}: {e}")
+        try:
+            tiltwing.batch(sc, plan, samples=2, shard_size=2)
+            check(False, "shard_size without client= raises ValueError")
+        except ValueError as e:
+            check(True, f"shard_size without client= raises ValueError: {e}")
+
+
 def main(argv):
     """The three runs and the reference; exit 0 when every check passes."""
     try:
@@ -51,7 +125,10 @@ def main(argv):
     except ImportError:
         print("distributed is not importable (apt-get install python3-distributed): skipped")
         return SKIP
-    if len(argv) != 2:
+    python_dir = None
+    if len(argv) == 4 and argv[2] == "--python":
+        python_dir = argv[3]
+    elif len(argv) != 2:
         sys.stderr.write(__doc__)
         return 2
     tiltwing = os.path.abspath(argv[1])
@@ -105,6 +182,9 @@ def main(argv):
     with open(calls) as f:
         check(len(f.read().splitlines()) == 2, "the failed shard ran exactly twice")
     check(not os.path.exists(os.path.join(tmp, "broken", "batch.csv")), "no merged batch.csv after a failure")
+
+    if python_dir:
+        package_client(tiltwing, python_dir, tmp)
 
     print(f"{len(failures)} failed" if failures else "all passed")
     return 1 if failures else 0
