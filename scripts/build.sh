@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian dependencies, then configures and builds tiltwing (Release, Ninja) in build/.
+# Installs the Debian dependencies, then configures and builds tiltwing (Release, Ninja) in build/, and
+# makes the Python package built there importable by /usr/bin/python3 (scripts/link-python.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -9,3 +10,4 @@ if [ -f build/CMakeCache.txt ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' b
 fi
 cmake --preset release >/dev/null
 cmake --build build -j"$(nproc)"
+bash scripts/link-python.sh build

@@ -3,22 +3,24 @@
 #
 # Run cell by cell in an editor that knows `# %%` cells, or whole:
 #
-#     PYTHONPATH=build/python /usr/bin/python3 examples/python/walkthrough.py
+#     /usr/bin/python3 examples/python/walkthrough.py
 #
-# It writes its figures to `out/python_walkthrough/`.
+# (after scripts/build.sh; else with PYTHONPATH=build/python). It writes its figures to
+# `out/python_walkthrough/`; the tracking plot is examples/custom_controller.py's.
 
 # %%
 import pathlib
+import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 import tiltwing
 
 ROOT = pathlib.Path(__file__).resolve().parents[2] if "__file__" in globals() else pathlib.Path.cwd()
+sys.path.insert(0, str(ROOT / "examples"))
+import custom_controller  # noqa: E402  (the plot; examples/ is not a package)
+from custom_controller import plt  # noqa: E402  (matplotlib with the Agg backend)
+
 OUT = pathlib.Path("out/python_walkthrough")
 OUT.mkdir(parents=True, exist_ok=True)
 
@@ -92,12 +94,5 @@ print("stepped flight:", info["status"], f"{len(rewards)} steps, sum of rewards 
 assert np.array_equal(sim.result.log.alt, mine.log.alt)  # the same flight as simulate() flew
 
 # %%
-fig, ax = plt.subplots(figsize=(8, 3))
-for name, r in (("scheduled PD", mine), ("tvlqr", builtin)):
-    ax.plot(r.log.t, r.log.alt - r.log.alt_ref, label=name)
-ax.set_xlabel("t [s]")
-ax.set_ylabel("alt - alt_ref [m]")
-ax.grid(True)
-ax.legend()
-fig.savefig(OUT / "tracking.png", dpi=100)
+custom_controller.plot_flights({"scheduled PD": mine, "tvlqr": builtin}, plan, OUT / "tracking.png")
 print("figures in", OUT)
