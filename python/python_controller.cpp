@@ -94,6 +94,11 @@ SimResult simulateWithCallable(const Scenario& sc, const Plan& plan, py::handle 
       design = std::make_unique<TrackingDesign>(model.get(), params, plan, sc.sim, cs, registry);
     }
     Simulator sim(model.get(), sc.sim);
+    // one Python thread state for this thread for the whole flight, the GIL released again at once: the
+    // controller's gil_scoped_acquire then only takes the GIL, where without it every call would create
+    // and destroy a thread state (most of a callable's cost per call, bench/python_speed.py)
+    py::gil_scoped_acquire thread_state;
+    py::gil_scoped_release unlocked;
     sim.run(*design, params, sc.wind, &r);
   } catch (const SimInputError& e) {
     throw ScenarioError(sc.file + ": simulator settings: " + e.what());
