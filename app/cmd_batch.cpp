@@ -3,7 +3,8 @@
 //
 // Monte Carlo robustness: plans once, then flies N samples of the scenario's `batch` distributions
 // (gusts, turbulence, model error) under each controller, on all cores. Writes DIR/batch.csv,
-// DIR/summary.json (its `batch` object), DIR/plan.csv, DIR/comparison.md and DIR/figures/batch_*.png.
+// DIR/summary.json (its `batch` object), DIR/plan.csv, DIR/comparison.md, DIR/report.html and
+// DIR/figures/batch_*.png.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 
 #include "eval/batch_metrics.h"
 #include "eval/batch_report.h"
+#include "eval/batch_report_html.h"
 #include "eval/batch_runner.h"
 #include "eval/batch_stage.h"
 #include "app/cli.h"
@@ -113,7 +115,8 @@ int runBatch(const CliArgs& cli) {
                                                     : std::vector<ControllerType>{});
   const bool figures = !cli.has("--no-figures") && sc.render.figures;
   // every file the batch may write (or remove as an earlier batch's), checked against the inputs
-  const std::vector<std::string> kFiles = {"plan.csv", "batch.csv", "comparison.md", "figures/batch_histograms.png",
+  const std::vector<std::string> kFiles = {"plan.csv", "batch.csv", "comparison.md", "report.html",
+                                           "figures/batch_histograms.png",
                                            "figures/batch_altitude_overlay.png", "figures/batch_comparison.png",
                                            "summary.json"};
   std::vector<NamedPath> inputs = scenarioInputs(sc.file, sc.includes, sc.aircraft);
@@ -174,6 +177,8 @@ int runBatch(const CliArgs& cli) {
                                               std::to_string(seed) + ", first " + std::to_string(first) + ")\n\n" +
                                               table);
   artifacts["comparison"] = out + "/comparison.md";
+  writeBatchReport(out + "/report.html", report);
+  artifacts["report"] = out + "/report.html";
   if (figures) {
     BatchFigureData fd;
     fd.title = sc.name + ", " + std::to_string(samples) + " samples";
@@ -229,7 +234,7 @@ int runBatch(const CliArgs& cli) {
                 "designs %.2f s",
                 samples, types.size(), report.flight_wall_s, samples / report.flight_wall_s,
                 samples * static_cast<double>(types.size()) / report.flight_wall_s, report.threads, report.design_wall_s);
-  std::cerr << line << "\n[batch] wrote " << out << "/batch.csv, summary.json, comparison.md"
+  std::cerr << line << "\n[batch] wrote " << out << "/batch.csv, summary.json, comparison.md, report.html"
             << (figures ? ", figures/" : "") << "\n";
   int code = kExitOk;
   for (const ControllerOutcome& o : report.outcomes) {

@@ -4,6 +4,7 @@
 add_library(tiltwing_eval
   batch_metrics.cpp
   batch_report.cpp
+  batch_report_html.cpp
   batch_runner.cpp
   batch_sampler.cpp
   batch_settings.cpp
@@ -11,6 +12,7 @@ add_library(tiltwing_eval
   checks.cpp
   controller_tuner.cpp
   derivative_free.cpp
+  html_page.cpp
   junit_report.cpp
   plan_stage.cpp
   run_report.cpp
@@ -20,6 +22,7 @@ add_library(tiltwing_eval
   scenario_sim.cpp
   sim_stage.cpp
   summary.cpp
+  svg_chart.cpp
   versions.cpp
   yaml_reader.cpp
 )

@@ -19,3 +19,4 @@ add_subdirectory(render)
 add_subdirectory(hardening)
 add_subdirectory(python)  # pytest on the Python package, when it is built
 add_subdirectory(dask)  # the Dask campaign script against one local batch, when distributed is installed
+add_subdirectory(report)  # both report.html pages in headless Chromium (not in the sanitizer build)

@@ -1,8 +1,9 @@
-# eval: the scenario reader, the checks gate and its JUnit report, the shipped scenarios' plans
-# libxml2 reads the JUnit reports back (scripts/install-deps.sh: libxml2-dev)
+# eval: the scenario reader, the checks gate and its JUnit report, the report pages, the shipped scenarios' plans
+# libxml2 reads the JUnit reports and the report pages back (scripts/install-deps.sh: libxml2-dev)
 find_package(LibXml2 REQUIRED)
 
 add_executable(eval_tests
+  batch_report_html_test.cpp
   checks_test.cpp
   run_report_test.cpp
   scenario_test.cpp

@@ -433,6 +433,9 @@ TEST_F(BatchCli, SummaryReportsFailureRatesContainmentAndFigures) {
     EXPECT_EQ(::stat((dir_ + "/full/figures/" + f + ".png").c_str(), &st), 0) << f;
   }
   EXPECT_NE(slurp(dir_ + "/full/comparison.md").find("| failure rate"), std::string::npos);
+  // report.html: written, listed, and about these samples (its content: batch_report_html_test.cpp)
+  EXPECT_EQ(s.at("artifacts").at("report"), dir_ + "/full/report.html");
+  EXPECT_NE(slurp(dir_ + "/full/report.html").find("<span id=\"samples\">4</span> samples"), std::string::npos);
   // the failures split by check, in the summary, the table and batch.csv
   for (const char* c : {"open_loop", "tvlqr"}) {
     const nlohmann::json& checks = b.at("per_controller").at(c).at("checks");
