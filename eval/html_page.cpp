@@ -23,7 +23,9 @@ th { background: #f4f4f4; font-weight: 600; } caption { text-align: left; font-w
 table.metrics { display: inline-table; }
 video { max-width: 100%; background: #000; }
 .charts { display: flex; flex-wrap: wrap; gap: 0.5em 1.5em; }
-figure.chart { margin: 0; } figcaption { font-weight: 600; } .key { font-weight: normal; margin-left: 0.8em; }
+/* the SVG's width: a long caption wraps instead of widening its figure out of the two-column layout */
+figure.chart { margin: 0; width: 560px; }
+figcaption { font-weight: 600; } .key { font-weight: normal; margin-left: 0.8em; }
 .key.mark { color: #777; }
 svg.frame text { font-size: 11px; fill: #444; } .ytick { text-anchor: end; } .xtick, .xlabel { text-anchor: middle; }
 .area { fill: #fff; stroke: #bbb; } .grid { stroke: #eee; }

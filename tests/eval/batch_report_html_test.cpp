@@ -104,11 +104,11 @@ struct MadeUpBatch {
   BatchReport r;
 
   explicit MadeUpBatch(long n) {
-    sc = parseScenario("name: demo <b>&\naircraft: " + kModel +
+    sc = parseScenario("name: demo\naircraft: " + kModel +
                            "\npath: {type: level, length_m: 120}\nmesh: {steps: 240}\n"
                            "boundary: {V0_mps: 0.5, Vf_mps: 20, iw0_deg: 75}\n"
                            "batch:\n  gust: {amplitude_mps: {uniform: [1, 4]}}\n",
-                       "made_up.yaml");
+                       "made_up <b>&.yaml");  // a name escaping must handle (scenario names cannot)
     r.scenario = &sc;
     r.seed = 42;
     r.first_sample = 10;
@@ -256,8 +256,8 @@ TEST(BatchReportHtml, ShowsTheFailuresAndDistributionsOfBatchCsv) {
   EXPECT_NE(html.find("MuJoCo"), std::string::npos);
   xmlFreeDoc(doc);
 
-  EXPECT_NE(html.find("demo &lt;b&gt;&amp;"), std::string::npos);
-  EXPECT_EQ(html.find("demo <b>"), std::string::npos);
+  EXPECT_NE(html.find("made_up &lt;b&gt;&amp;.yaml"), std::string::npos);
+  EXPECT_EQ(html.find("made_up <b>"), std::string::npos);
   // self-contained: the only URL is SVG's namespace name, which is never fetched
   std::string rest = html;
   for (size_t p; (p = rest.find("http://www.w3.org/2000/svg")) != std::string::npos;) rest.erase(p, 26);
