@@ -197,6 +197,11 @@ TEST_F(OutputHardening, OutputsThatAreInputsOrOtherOutputsAreRefusedBeforeAnyWor
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "the batch's output plan.csv '" + out_ + "/plan.csv' is --plan");
   EXPECT_EQ(snapshot(out_), before);
+  // the batch's report page is one of its outputs too
+  r = run("batch '" + batch_sc + "' --out '" + out_ + "' --plan '" + out_ + "/report.html' --samples 1");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_HAS(r.err, "the batch's output report.html '" + out_ + "/report.html' is --plan");
+  EXPECT_EQ(snapshot(out_), before);
 }
 
 // ---- 3. output paths checked before the work ----
