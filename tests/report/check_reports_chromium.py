@@ -339,13 +339,15 @@ def broken_copies(run_html, out_dir):
         cases.append((name, p, expect))
 
     # a typo in the chart script: an uncaught ReferenceError, and the charts never get ready
-    assert "JSON.parse(" in html
+    if "JSON.parse(" not in html:
+        raise CheckFailed("self-test: the run report's script has no JSON.parse( to break")
     write("script_error", html.replace("JSON.parse(", "JSON.prase(", 1), "uncaught exception")
     write("console_error", html.replace("</body>", "<script>console.error('deliberate');</script></body>", 1),
           "console.error")
     # the video's bytes replaced by random ones of the same length: no decoder accepts them
     m = re.search(r'src="data:video/mp4;base64,([^"]*)"', html)
-    assert m, "the run report has no embedded video"
+    if not m:
+        raise CheckFailed("self-test: the run report has no embedded video to corrupt")
     junk = base64.b64encode(random.Random(1).randbytes(len(m.group(1)) * 3 // 4)).decode()
     write("corrupt_video", html[:m.start(1)] + junk + html[m.end(1):], "video:")
     write("no_points", re.sub(r'(<polyline [^>]*points=")[^"]*"', r'\1"', html), "points")
