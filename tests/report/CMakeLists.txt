@@ -12,7 +12,7 @@ add_test(NAME report_chromium
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reports_chromium.py $<TARGET_FILE:tiltwing>
           ${CMAKE_CURRENT_BINARY_DIR}/report_chromium --self-test)
 set_tests_properties(report_chromium PROPERTIES
-  LABELS "python;browser"
+  LABELS python
   SKIP_RETURN_CODE 77
   TIMEOUT 90
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
