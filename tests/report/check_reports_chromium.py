@@ -88,9 +88,7 @@ class Browser:
                     raise CheckFailed("chromium did not open its DevTools port within 20 s")
                 time.sleep(0.05)
             port, path = open(port_file).read().split()[:2]
-            # no Origin header: Chromium refuses websocket clients from origins it was not told to allow
-            self.ws = websocket.create_connection("ws://127.0.0.1:%s%s" % (port, path), timeout=deadline.left(10),
-                                                  suppress_origin=True)
+            self.ws = websocket.create_connection("ws://127.0.0.1:%s%s" % (port, path), timeout=deadline.left(10))
         except BaseException:
             self.close()
             raise
@@ -104,12 +102,18 @@ class Browser:
         if session:
             msg["sessionId"] = session
         self.ws.send(json.dumps(msg))
+        end = time.monotonic() + timeout  # events arriving meanwhile do not extend the wait
         while True:
-            self.ws.settimeout(self.deadline.left(timeout))
+            rest = end - time.monotonic()
             try:
+                if rest <= 0:
+                    raise TimeoutError("timed out")
+                self.ws.settimeout(self.deadline.left(rest))
                 reply = json.loads(self.ws.recv())
+            except CheckFailed:
+                raise
             except Exception as e:  # websocket's timeout and closed-connection errors
-                raise CheckFailed("no answer to %s within %d s (%s: %s)" % (method, timeout, type(e).__name__, e))
+                raise CheckFailed("no answer to %s within %g s (%s: %s)" % (method, timeout, type(e).__name__, e))
             if reply.get("id") == self.next_id:
                 if "error" in reply:
                     raise CheckFailed("%s failed: %s" % (method, reply["error"]))
