@@ -7,7 +7,7 @@ Makes both reports from tests/report/short.yaml, then, over the Chrome DevTools 
 `websocket` module), loads each page from its file:// URL and fails on any console error, uncaught
 exception, error log entry or network request; checks that the run report's video plays (metadata,
 play() resolving, currentTime advancing), that every chart has finite points and a non-empty box, that
-moving the mouse over a chart changes its readout; and saves a screenshot of each page as PNG.
+moving the mouse over each chart changes its readout; and saves a screenshot of each page as PNG.
 --self-test also checks broken copies of the pages (a script error, a console error, a corrupt video,
 charts without points) and fails unless each one is caught.
 
@@ -291,14 +291,14 @@ def check_page(browser, html_path, charts_expected, video, screenshot):
             elif not (ch["width"] > 0 and ch["height"] > 0 and ch["plot_w"] > 0 and ch["plot_h"] > 0):
                 failures.append("chart %s: empty box on screen (lines %gx%g px, plot %gx%g px)"
                                 % (ch["id"], ch["width"], ch["height"], ch["plot_w"], ch["plot_h"]))
-        if c["charts"]:
-            first = c["charts"][0]["id"]
-            a = readout_after_move(browser, session, first, 0.25)
-            b = readout_after_move(browser, session, first, 0.75)
+        # every chart answers the mouse: at a quarter and at three quarters of its width
+        for ch in c["charts"]:
+            a = readout_after_move(browser, session, ch["id"], 0.25)
+            b = readout_after_move(browser, session, ch["id"], 0.75)
             if not re.search(r"\d", a or "") or a == b:
-                failures.append("chart %s: hover readout did not follow the mouse (%r, then %r)" % (first, a, b))
-            else:
-                print("  hover on %s: %r -> %r" % (first, a, b))
+                failures.append("chart %s: hover readout did not follow the mouse (%r, then %r)" % (ch["id"], a, b))
+            elif ch is c["charts"][0]:
+                print("  hover on %s: %r -> %r" % (ch["id"], a, b))
 
         if video:
             v = evaluate(browser, session, VIDEO_JS, timeout=15)
