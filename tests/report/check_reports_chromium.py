@@ -8,8 +8,9 @@ Makes both reports from tests/report/short.yaml, then, over the Chrome DevTools 
 exception, error log entry or network request; checks that the run report's video plays (metadata,
 play() resolving, currentTime advancing), that every chart has finite points and a non-empty box, that
 moving the mouse over each chart changes its readout; and saves a screenshot of each page as PNG.
---self-test also checks broken copies of the pages (a script error, a console error, a corrupt video,
-charts without points) and fails unless each one is caught.
+--self-test also checks broken copies of the run page (a script error, a console error, a corrupt
+video, charts without points or without their hover area, a request to the network) and fails unless
+each one is caught.
 
 Exit codes: 0 pass, 1 a check failed, 2 OUT_DIR is a folder this script did not make, 77 chromium or
 the websocket module is missing (ctest: skipped).
@@ -355,6 +356,8 @@ def broken_copies(run_html, out_dir):
     junk = base64.b64encode(random.Random(1).randbytes(len(m.group(1)) * 3 // 4)).decode()
     write("corrupt_video", html[:m.start(1)] + junk + html[m.end(1):], "video:")
     write("no_points", re.sub(r'(<polyline [^>]*points=")[^"]*"', r'\1"', html), "points")
+    # without the transparent hit area the plot takes the mouse only on its thin lines
+    write("no_hit_area", re.sub(r'<rect class="hit"[^>]*/>', "", html), "hover readout")
     write("remote_image", html.replace("</body>", '<img src="http://127.0.0.1:9/x.png"></body>', 1), "request to")
     return cases
 
