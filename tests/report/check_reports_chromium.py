@@ -402,9 +402,11 @@ def main():
         pages = [("run", out / "run" / "report.html", 7, True)]
         batch_page = out / "batch" / "report.html"
         if batch_page.exists():
-            # one chart per drawn metric: counted in the file, then required to render in the browser
-            pages.append(("batch", batch_page, batch_page.read_text(encoding="utf-8").count('<figure class="chart"'),
-                          False))
+            # one chart per drawn metric: counted in the file (none is a failure), then each must render
+            n = batch_page.read_text(encoding="utf-8").count('<figure class="chart"')
+            if n == 0:
+                failures.append("batch report: no chart in %s" % batch_page)
+            pages.append(("batch", batch_page, n, False))
         else:
             failures.append("tiltwing batch wrote no %s" % batch_page)
         for name, path, charts, video in pages:
