@@ -8,7 +8,7 @@
 //                          theta_deg, theta_rate_dps, thrust_N, torque_Nm},
 //                mpc: {horizon_s, update_hz, thrust_rate_Nps, torque_rate_Nmps, alpha_e_max_deg,
 //                      speed_margin_mps, soft_weight, soft_linear, solver, max_iter, time_budget_ms, warm_start,
-//                      ancillary_feedback}
+//                      prestabilised, ancillary_feedback}
 //                     (read for any type, so that a batch's --controllers can add mpc),
 //                library: path.so (plugin only; relative to the file's folder),
 //                settings: {key: number or string, ...} (plugin only)}
@@ -75,7 +75,11 @@ void readMpc(YamlMap m, MpcSettings* s) {
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 0, 1000));
   s->time_budget_ms = m.number("time_budget_ms", s->time_budget_ms, 0, 60000);
   s->warm_start = m.boolean("warm_start", s->warm_start);
+  s->prestabilised = m.boolean("prestabilised", s->prestabilised);
   s->ancillary_feedback = m.boolean("ancillary_feedback", s->ancillary_feedback);
+  if (s->prestabilised && s->ancillary_feedback) {
+    m.fail("ancillary_feedback", "cannot be true with prestabilised: true, which flies tvlqr's feedback at every tick already");
+  }
   m.finish();
 }
 

@@ -107,7 +107,9 @@ controller:
     max_iter: 30           #   interior-point iterations per solve
     time_budget_ms: 25     #   a solve that fails or takes longer flies tvlqr until the next update
     warm_start: true       #   from the previous solution shifted by one update
-    ancillary_feedback: false  # tvlqr's gain on the error from the prediction between updates
+    prestabilised: true    #   a held correction on top of tvlqr's feedback at every tick: tvlqr itself
+                           #   wherever no limit binds
+    ancillary_feedback: false  # (without prestabilised) tvlqr's gain on the error from the prediction
 
 wind:                      # a list of components that add up: constant, one_minus_cosine, dryden
   - model: one_minus_cosine

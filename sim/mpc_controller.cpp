@@ -1,9 +1,12 @@
 // mpc: receding-horizon tracking of the plan. At each update (MpcSettings::update_hz) it solves an LQ
-// horizon problem (sim/lq_horizon.h holds its data) from the measured state, with the planner's structured
-// interior-point method (sim/structured_horizon.h) or the horizon's own Riccati IPM: the tvlqr linearisation about the plan
-// (sim/plan_linearisation.h) composed over one update, tvlqr's Bryson cost plus an input-rate cost, the
-// thrust and torque limits as hard bounds, alpha_e and V linearised about the plan as soft limits, and
-// tvlqr's cost-to-go as the terminal cost. The first correction is held until the next update (with
+// horizon problem (sim/lq_horizon.h holds its data) from the measured state, with the planner's
+// structured interior-point method (sim/structured_horizon.h) or the horizon's own Riccati IPM. The
+// model is the tvlqr linearisation about the plan (sim/plan_linearisation.h) composed over one update;
+// prestabilised (the default) it is tvlqr's closed loop and the problem chooses a held correction on
+// top of tvlqr's feedback at every tick, so that the mpc is tvlqr wherever no limit binds. The cost
+// is tvlqr's Bryson cost along the held correction's sampled trajectory plus an input-rate cost; the
+// thrust and torque limits are hard, alpha_e and V (linearised about the plan) soft, and tvlqr's
+// cost-to-go is the terminal cost. The first correction is held until the next update (held and with
 // ancillary_feedback, plus tvlqr's gain on the error from the prediction). A solve that fails or
 // overruns its budget flies tvlqr until the next update (counted as a fallback).
 #include "sim/controller_registry.h"
@@ -40,6 +43,7 @@ struct Knot {
   TrackInputMat m = TrackInputMat::Zero();      // its cross term with the held correction and
   TrackInputCost rq = TrackInputCost::Zero();   // the correction's own share of the state cost
   TrackInputMat b = TrackInputMat::Zero();      // response to a correction held over the interval
+  TrackGain k0 = TrackGain::Zero();             // prestabilised: tvlqr's gain at the first tick
   TrackStateMat p = TrackStateMat::Zero();      // tvlqr cost-to-go at the knot's first tick
   double du_lo[2] = {0, 0}, du_hi[2] = {0, 0};  // correction bounds: the range minus the feedforward
   double ae0 = 0;                               // alpha_e on the plan [rad], its gradient in the state
@@ -171,16 +175,30 @@ bool MpcController::design(const mjModel* m, double t_end, std::string* message)
     }
     kn.m.setZero();
     kn.rq.setZero();
+    kn.k0 = ms.prestabilised ? gains_[std::min(j * n, ticks_ - 1)] : TrackGain::Zero();
     // the interval's ticks; past the plan's last tick its model repeats. Tick i's state is
-    // a z_0 + b u for the held correction u, so its cost is priced exactly, not at the first state
+    // a z_0 + b u for the held correction u, so its cost is priced exactly, not at the first state.
+    // Prestabilised, tick i flies u = -K_i e_i + v: the model is tvlqr's closed loop, and the input
+    // cost (-K e + v)' r (-K e + v) joins the state cost, cross term and correction cost
     for (size_t i = 0; i < n; ++i) {
       const size_t k = std::min(j * n + i, ticks_ - 1);
-      const TrackStateMat qa = lin.q[k] * kn.a;
+      TrackStateMat qk = lin.q[k];
+      TrackStateMat ak = lin.a[k];
+      TrackInputMat cross = TrackInputMat::Zero();  // the tick's e' cross v term
+      if (ms.prestabilised) {
+        const TrackGain& g = gains_[k];
+        qk += g.transpose() * lin.r * g;
+        cross = -g.transpose() * lin.r;
+        ak -= lin.b[k] * g;
+        kn.rq += lin.r;
+      }
+      const TrackStateMat qa = qk * kn.a;
       kn.q += kn.a.transpose() * qa;
-      kn.m += qa.transpose() * kn.b;
-      kn.rq += kn.b.transpose() * lin.q[k] * kn.b;
-      kn.b = lin.a[k] * kn.b + lin.b[k];
-      kn.a = lin.a[k] * kn.a;
+      kn.m += qa.transpose() * kn.b + kn.a.transpose() * cross;
+      const TrackInputCost cb = kn.b.transpose() * cross;
+      kn.rq += kn.b.transpose() * qk * kn.b + cb + cb.transpose();
+      kn.b = ak * kn.b + lin.b[k];
+      kn.a = ak * kn.a;
       const ReferenceSample r = ref_.at(t0_ + (j * n + i) * h);
       const double ff[2] = {r.thrust, r.torque};
       for (int u = 0; u < 2; ++u) {
@@ -247,7 +265,8 @@ MpcFlight::MpcFlight(const MpcController& c) : c_(c), qp_(c.stages_) {
     g.m.block<2, 2>(kTrackStates, 0) = -s;
     g.r.setZero();
     // the cost of a correction held over n ticks, in scaled inputs: n (u / scale)^2 per input
-    r_base_ = n * Eigen::Matrix2d::Identity() + s;
+    // prestabilised, the correction's input cost is in the knots' own share (it includes r)
+    r_base_ = (ms.prestabilised ? Eigen::Matrix2d::Zero() : Eigen::Matrix2d(n * Eigen::Matrix2d::Identity())) + s;
     g.r.block<2, 2>(0, 0) = r_base_;
     g.r(2, 2) = g.r(3, 3) = ms.soft_weight;
     g.rl.setZero();
@@ -293,13 +312,17 @@ void MpcFlight::update(size_t tick, const double e[kTrackStates]) {
     const Eigen::DiagonalMatrix<double, 2> scale(c.scale_[0], c.scale_[1]);
     g.m.block<kTrackStates, 2>(0, 0) = kn.m * scale;
     g.r.block<2, 2>(0, 0) = r_base_ + scale * kn.rq * scale;
+    // the input's deviation from the feedforward at the interval's first tick, -K_0 e + v
+    // (K_0 = 0 without prestabilisation), within the range the feedforward leaves
     for (int u = 0; u < 2; ++u) {
       g.e(2 * u) = kn.du_hi[u] / c.scale_[u];
       g.e(2 * u + 1) = -kn.du_lo[u] / c.scale_[u];
+      g.cc.block<1, kTrackStates>(2 * u, 0) = -kn.k0.row(u) / c.scale_[u];
+      g.cc.block<1, kTrackStates>(2 * u + 1, 0) = kn.k0.row(u) / c.scale_[u];
     }
     // alpha_e in degrees: ae0 + ae_x dx + ae_t dT - violation <= ae_max, and its mirror
-    g.cc.block<1, kTrackStates>(4, 0) = kn.ae_x / kDeg;
-    g.cc.block<1, kTrackStates>(5, 0) = -kn.ae_x / kDeg;
+    g.cc.block<1, kTrackStates>(4, 0) = (kn.ae_x - kn.ae_t * kn.k0.row(0)) / kDeg;
+    g.cc.block<1, kTrackStates>(5, 0) = -(kn.ae_x - kn.ae_t * kn.k0.row(0)) / kDeg;
     g.dd(4, 0) = kn.ae_t * c.scale_[0] / kDeg;
     g.dd(5, 0) = -g.dd(4, 0);
     g.e(4) = (ae_max - kn.ae0) / kDeg;
@@ -384,7 +407,14 @@ ControlInputs MpcFlight::compute(double t, const mjData* d) {
   }
   const ReferenceSample r = c.ref_.at(t);
   double u[2] = {r.thrust + du_[0], r.torque + du_[1]};
-  if (c.s_.mpc.ancillary_feedback) {
+  if (c.s_.mpc.prestabilised) {
+    // tvlqr's feedback at every tick, summed as tvlqr_controller.cpp does, plus the held correction
+    for (int row = 0; row < 2; ++row) {
+      double acc = 0;
+      for (int i = 0; i < kTrackStates; ++i) acc += c.gains_[k](row, i) * e[i];
+      u[row] -= acc;
+    }
+  } else if (c.s_.mpc.ancillary_feedback) {
     // between updates: tvlqr's gain on the error from the horizon's own prediction, which the held
     // correction flies; zero at the update tick itself
     if (k % static_cast<size_t>(c.every_) == 0) {

@@ -25,6 +25,9 @@ struct MpcSettings {
   double time_budget_ms = 25;      // wall-clock budget of one solve; over it the fallback applies.
                                    // 0: none (runs then do not depend on the machine's load)
   bool warm_start = true;          // start from the previous solution shifted by one update
+  bool prestabilised = true;       // optimise a held correction v on top of tvlqr's feedback at every
+                                   // tick, u = u_ref - K e + v: with the limits inactive v = 0 and the
+                                   // mpc flies tvlqr itself (docs/architecture.md)
   bool ancillary_feedback = false; // between updates add tvlqr's gain on the error from the horizon's
                                    // prediction. Off: on forward_gust it gains 0.07 m but loses 0.5-1 mm
                                    // of calm-air tracking on backward.yaml (docs/evaluation.md)

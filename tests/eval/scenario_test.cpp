@@ -65,7 +65,7 @@ TEST(Scenario, MpcSettingsParseForAnyControllerType) {
       "controller:\n  type: mpc\n  mpc:\n    horizon_s: 2\n    update_hz: 10\n    thrust_rate_Nps: 3000\n"
       "    torque_rate_Nmps: 150\n    alpha_e_max_deg: 14\n    speed_margin_mps: 1\n    soft_weight: 500\n"
       "    soft_linear: 50\n    max_iter: 12\n    time_budget_ms: 8\n    warm_start: false\n"
-      "    ancillary_feedback: true\n    solver: riccati\n";
+      "    prestabilised: false\n    ancillary_feedback: true\n    solver: riccati\n";
   const Scenario sc = parseScenario(base("", mpc), kDir + "inline.yaml");
   EXPECT_EQ(sc.controller.type.name, "mpc");
   const MpcSettings& m = sc.controller.mpc;
@@ -82,12 +82,14 @@ TEST(Scenario, MpcSettingsParseForAnyControllerType) {
   EXPECT_FALSE(m.warm_start);
   EXPECT_TRUE(m.ancillary_feedback);
   EXPECT_EQ(m.solver, MpcSolver::Riccati);
+  EXPECT_FALSE(m.prestabilised);
   // the defaults of sim/mpc_settings.h when absent; the block is read for tvlqr too (a batch's
   // --controllers may add mpc)
   const Scenario d = parseScenario(base(), kDir + "inline.yaml");
   EXPECT_DOUBLE_EQ(d.controller.mpc.horizon_s, MpcSettings().horizon_s);
   EXPECT_TRUE(d.controller.mpc.warm_start);
   EXPECT_EQ(d.controller.mpc.solver, MpcSolver::Structured);
+  EXPECT_TRUE(d.controller.mpc.prestabilised);
   const Scenario t = parseScenario(base("", "controller:\n  type: tvlqr\n  mpc:\n    horizon_s: 3\n"), kDir + "inline.yaml");
   EXPECT_DOUBLE_EQ(t.controller.mpc.horizon_s, 3);
 }
@@ -104,6 +106,9 @@ TEST(Scenario, MpcSettingsAreStrict) {
   EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
   e = errorOf(base("", "controller:\n  mpc:\n    warm_start: 3\n"));
   EXPECT_NE(e.find("controller.mpc.warm_start"), std::string::npos) << e;
+  e = errorOf(base("", "controller:\n  mpc:\n    ancillary_feedback: true\n"));
+  EXPECT_NE(e.find("controller.mpc.ancillary_feedback"), std::string::npos) << e;
+  EXPECT_NE(e.find("prestabilised"), std::string::npos) << e;
   e = errorOf(base("", "controller:\n  mpc:\n    solver: qpoases\n"));
   EXPECT_NE(e.find("controller.mpc.solver"), std::string::npos) << e;
   EXPECT_NE(e.find("riccati"), std::string::npos) << e;

@@ -72,6 +72,42 @@ TEST_F(MpcControllerTest, TracksAnIntegratedPlanLikeTvlqr) {
   EXPECT_EQ(lqr.metrics.mpc_solves, 0);  // tvlqr has no solver figures
 }
 
+TEST_F(MpcControllerTest, PrestabilisedWithInactiveLimitsFliesTvlqrsInputs) {
+  // with no limit binding, the best held correction on top of tvlqr's feedback is zero: the flight is
+  // tvlqr's, input for input. Without prestabilisation the mpc is a 20 Hz sampled-data controller
+  // and differs from tvlqr by far more than the tolerance, so the comparison can fail. Level cruise
+  // with a mild updraft: feedback to do, far from every limit
+  const Plan plan = ref::trimPlan(25, 8, 0.02);
+  WindSettings wind = verticalGust();
+  wind.gust.amplitude_mps = 1;
+  wind.gust.start_m = 40;
+  const SimResult lqr = run(plan, settings("tvlqr"), wind);
+  ControllerSettings pre = mpcAbovePlan();
+  pre.mpc.prestabilised = true;
+  ControllerSettings held = pre;
+  held.mpc.prestabilised = false;
+  const SimResult mpc = run(plan, pre, wind);
+  const SimResult sampled = run(plan, held, wind);
+  ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
+  ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
+  ASSERT_EQ(sampled.status, SimStatus::Ok) << sampled.message;
+  ASSERT_EQ(mpc.log.size(), lqr.log.size());
+  EXPECT_EQ(mpc.metrics.mpc_fallbacks, 0);
+  EXPECT_EQ(mpc.metrics.mpc_active_fraction, 0);  // the premise: no limit binds
+  EXPECT_GT(lqr.metrics.max_alt_dev_m, 0.05);     // and the feedback has work to do
+  double worst = 0, worst_sampled = 0;
+  for (size_t i = 0; i < lqr.log.size(); ++i) {
+    worst = std::max({worst, std::abs(mpc.log.thrust[i] - lqr.log.thrust[i]) / 8000,
+                      std::abs(mpc.log.torque[i] - lqr.log.torque[i]) / 50});
+    worst_sampled = std::max({worst_sampled, std::abs(sampled.log.thrust[i] - lqr.log.thrust[i]) / 8000,
+                              std::abs(sampled.log.torque[i] - lqr.log.torque[i]) / 50});
+  }
+  std::printf("max input difference from tvlqr, as a share of 8000 N / 50 N m: prestabilised %.3g, held %.3g\n",
+              worst, worst_sampled);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(worst_sampled, 1e-4);
+}
+
 TEST_F(MpcControllerTest, RejectsAGustAtLeastAsWellAsTvlqr) {
   const Plan plan = ref::integratedPlan(0.5, 30, 30, 5, 0.02);
   const SimResult lqr = run(plan, settings("tvlqr"), verticalGust());
