@@ -11,6 +11,7 @@
 
 #include "eval/batch_metrics.h"
 #include "eval/batch_report.h"
+#include "eval/batch_report_html.h"
 #include "eval/batch_stage.h"
 #include "eval/sim_stage.h"
 #include "python/bindings.h"
@@ -119,7 +120,11 @@ void bindBatch(py::module_& m) {
           "The controllers side by side (Markdown), as comparison.md.")
       .def(
           "write_csv", [](const BatchHandle& h, const std::string& path) { writeBatchCsv(path, h.report); },
-          py::arg("path"), "Writes batch.csv, atomically.");
+          py::arg("path"), "Writes batch.csv, atomically.")
+      .def(
+          "write_report", [](const BatchHandle& h, const std::string& path) { writeBatchReport(path, h.report); },
+          py::arg("path"),
+          "Writes the batch's report.html (failures by check, metric distributions per controller), atomically.");
 
   m.def(
       "batch",

@@ -2,6 +2,7 @@
 
 import csv
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -78,6 +79,16 @@ def test_batch_matches_the_clis_batch(planned, tmp_path):
         assert mine["status"][i] == row["status"]
         assert mine["max_alt_dev_m"][i] == pytest.approx(float(row["max_alt_dev_m"]), rel=1e-6)
         assert mine["energy_J"][i] == pytest.approx(float(row["energy_J"]), rel=1e-6)
+
+    # the report page: the same failure table as the CLI's report.html of the same batch
+    b.write_report(str(tmp_path / "report.html"))
+    def failure_rows(path):
+        with open(path, encoding="utf-8") as f:
+            page = f.read()
+        assert page.startswith("<!DOCTYPE html>") and "</html>" in page
+        return re.findall(r"<tr class=\"rate\"><th>failure rate</th>.*?</tr>", page)
+    mine_rows = failure_rows(tmp_path / "report.html")
+    assert mine_rows and mine_rows == failure_rows(out / "report.html")
 
 
 def test_batch_needs_a_batch_section(scenario, planned):
