@@ -51,7 +51,9 @@ int runSim(const CliArgs& cli) {
   if (plan_name.empty()) throw UsageError("option --plan needs a file name, got an empty string");
   // the usual slip is flying before planning: say how to make the plan
   std::error_code exists_ec;
-  if (!fs::exists(plan_name, exists_ec)) {
+  const bool plan_exists = fs::exists(plan_name, exists_ec);
+  if (exists_ec) throw UsageError(plan_name + ": cannot read the plan file: " + exists_ec.message());
+  if (!plan_exists) {
     throw UsageError(plan_name + ": no plan to fly; make one with `tiltwing plan " + sc.file + " --out " +
                      (fs::path(plan_name).parent_path().empty() ? std::string(".") : fs::path(plan_name).parent_path().string()) +
                      "`, or give --plan FILE (or run `tiltwing run " + sc.file + "` to plan, fly and render)");

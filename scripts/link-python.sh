@@ -10,8 +10,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
 py=/usr/bin/python3
-dir="$(cd "$build" && pwd)/python"
 name=tiltwing.pth
+if [ ! -d "$build" ]; then
+  echo "link-python: no build folder $build (build first: scripts/build.sh); $name not written"
+  exit 0
+fi
+dir="$(cd "$build" && pwd)/python"
 
 if ! ls "$dir"/tiltwing/_tiltwing*.so >/dev/null 2>&1; then
   echo "link-python: no Python package in $dir (not built: see CMake's message); $name not written"

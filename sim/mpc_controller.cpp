@@ -284,14 +284,10 @@ MpcFlight::MpcFlight(const MpcController& c) : c_(c), qp_(c.stages_) {
   qp_.terminalP().setZero();
   qp_.terminalLinear().setZero();
   if (ms.solver == MpcSolver::Structured) {
-    // warm starts from the shifted solution: a small push into the interior, as the Riccati solver's floor
-    StructuredIpmSettings is;
-    is.warm_push = 1e-2;
-    is.warm_mu = 1e-4;
     structured_ = std::make_unique<StructuredSolver>();
     std::string error;
     // the layout is fixed by the sizes alone; a failure here is a programming error, flown as fallbacks
-    if (!structured_->setup(qp_, is, &error)) structured_.reset();
+    if (!structured_->setup(qp_, recedingHorizonIpmSettings(), &error)) structured_.reset();
   }
 }
 
@@ -397,11 +393,12 @@ ControlInputs MpcFlight::compute(double t, const mjData* d) {
   if (k % static_cast<size_t>(c.every_) == 0 || times_ms_.empty()) update(k, e);
   if (fallback_) {
     const ControlInputs u = c.tvlqr(t, k, e);
-    // the rate cost of the next update measures from the correction flown
+    // the rate cost of the next update measures from the correction flown: prestabilised, tvlqr's
+    // law is the feedback and the correction is zero; held, the whole feedback is the correction
     if (k % static_cast<size_t>(c.every_) == 0) {
       const ReferenceSample r = c.ref_.at(t);
-      prev_[0] = (u.thrust - r.thrust) / c.scale_[0];
-      prev_[1] = (u.torque - r.torque) / c.scale_[1];
+      prev_[0] = c.s_.mpc.prestabilised ? 0.0 : (u.thrust - r.thrust) / c.scale_[0];
+      prev_[1] = c.s_.mpc.prestabilised ? 0.0 : (u.torque - r.torque) / c.scale_[1];
     }
     return u;
   }

@@ -28,7 +28,8 @@ struct MpcSettings {
   bool prestabilised = true;       // optimise a held correction v on top of tvlqr's feedback at every
                                    // tick, u = u_ref - K e + v: with the limits inactive v = 0 and the
                                    // mpc flies tvlqr itself (docs/architecture.md)
-  bool ancillary_feedback = false; // between updates add tvlqr's gain on the error from the horizon's
+  bool ancillary_feedback = false; // held form only (prestabilised takes precedence; the scenario reader
+                                   // rejects both): between updates add tvlqr's gain on the error from the horizon's
                                    // prediction. Off: on forward_gust it gains 0.07 m but loses 0.5-1 mm
                                    // of calm-air tracking on backward.yaml (docs/evaluation.md)
 };

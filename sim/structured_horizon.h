@@ -24,8 +24,19 @@ struct StructuredHorizonResult {
   SolveStatus status = SolveStatus::NumericalError;
   int iterations = 0;
   bool timed_out = false;     // stopped by the time budget (status IterationLimit)
+  bool resetup = false;       // a bound changed kind: the solver was set up again (and started cold)
   std::string message;
 };
+
+/// The interior-point settings for a receding horizon: warm starts from the shifted solution get a
+/// push of 1e-2 into the interior and complementarity products of at least 1e-4 (the planner's 1e-9
+/// suit an unchanged program; a shifted horizon's active set moves).
+inline StructuredIpmSettings recedingHorizonIpmSettings() {
+  StructuredIpmSettings s;
+  s.warm_push = 1e-2;
+  s.warm_mu = 1e-4;
+  return s;
+}
 
 /// Solves an LqHorizon<NX, NU, NC>'s problem (its stages, terminal cost and initial state) with
 /// StructuredIpm<NX + NU, NX>. Sized once for the LqHorizon's maximum horizon; set the horizon length
@@ -58,24 +69,32 @@ class StructuredHorizon {
       res.message = "StructuredHorizon::solve before setup";
       return res;
     }
-    const bool use_warm = warm && point_.valid();
+    bool use_warm = warm && point_.valid();
+    bool resetup = false;
+    // the initial state and the limits move between updates; they are the rows' bounds. A limit that
+    // appears or vanishes (an infinite bound) changes the KKT layout: set the solver up again, cold
+    if (!ipm_->refreshBounds(prog_, &res.message)) {
+      if (!ipm_->setup(prog_, &res.message)) {
+        point_ = IpmPoint();
+        readSolution();
+        return res;
+      }
+      point_ = IpmPoint();
+      use_warm = false;
+      resetup = true;
+    }
     if (use_warm) shiftPoint();
     prog_.deadline = budget_s > 0 ? std::chrono::steady_clock::now() +
                                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                             std::chrono::duration<double>(budget_s))
                                   : std::chrono::steady_clock::time_point::max();
     ipm_->settings().max_iter = max_iter;
-    // the initial state and the limits move between updates; they are the rows' bounds
-    if (!ipm_->refreshBounds(prog_, &res.message)) {
-      point_ = IpmPoint();
-      readSolution();
-      return res;
-    }
     const StructuredIpmResult r = ipm_->solve(prog_, &point_, use_warm);
     res.status = r.status;
     res.iterations = r.iterations;
     res.timed_out = r.cancelled;
     res.message = r.message;
+    res.resetup = resetup;
     if (r.cancelled) res.status = SolveStatus::IterationLimit;
     if (!usable(res.status)) point_ = IpmPoint();  // the next solve starts cold
     readSolution();

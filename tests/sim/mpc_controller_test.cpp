@@ -86,8 +86,13 @@ TEST_F(MpcControllerTest, PrestabilisedWithInactiveLimitsFliesTvlqrsInputs) {
   pre.mpc.prestabilised = true;
   ControllerSettings held = pre;
   held.mpc.prestabilised = false;
+  ControllerSettings riccati = pre;
+  riccati.mpc.solver = MpcSolver::Riccati;
   const SimResult mpc = run(plan, pre, wind);
+  const SimResult by_riccati = run(plan, riccati, wind);
   const SimResult sampled = run(plan, held, wind);
+  ASSERT_EQ(by_riccati.status, SimStatus::Ok) << by_riccati.message;
+  ASSERT_EQ(by_riccati.log.size(), lqr.log.size());
   ASSERT_EQ(lqr.status, SimStatus::Ok) << lqr.message;
   ASSERT_EQ(mpc.status, SimStatus::Ok) << mpc.message;
   ASSERT_EQ(sampled.status, SimStatus::Ok) << sampled.message;
@@ -95,8 +100,10 @@ TEST_F(MpcControllerTest, PrestabilisedWithInactiveLimitsFliesTvlqrsInputs) {
   EXPECT_EQ(mpc.metrics.mpc_fallbacks, 0);
   EXPECT_EQ(mpc.metrics.mpc_active_fraction, 0);  // the premise: no limit binds
   EXPECT_GT(lqr.metrics.max_alt_dev_m, 0.05);     // and the feedback has work to do
-  double worst = 0, worst_sampled = 0;
+  double worst = 0, worst_sampled = 0, worst_riccati = 0;
   for (size_t i = 0; i < lqr.log.size(); ++i) {
+    worst_riccati = std::max({worst_riccati, std::abs(by_riccati.log.thrust[i] - lqr.log.thrust[i]) / 8000,
+                              std::abs(by_riccati.log.torque[i] - lqr.log.torque[i]) / 50});
     worst = std::max({worst, std::abs(mpc.log.thrust[i] - lqr.log.thrust[i]) / 8000,
                       std::abs(mpc.log.torque[i] - lqr.log.torque[i]) / 50});
     worst_sampled = std::max({worst_sampled, std::abs(sampled.log.thrust[i] - lqr.log.thrust[i]) / 8000,
@@ -105,6 +112,7 @@ TEST_F(MpcControllerTest, PrestabilisedWithInactiveLimitsFliesTvlqrsInputs) {
   std::printf("max input difference from tvlqr, as a share of 8000 N / 50 N m: prestabilised %.3g, held %.3g\n",
               worst, worst_sampled);
   EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst_riccati, 1e-6) << "the Riccati solver's flight";
   EXPECT_GT(worst_sampled, 1e-4);
 }
 

@@ -23,20 +23,16 @@ using MatXU = Eigen::Matrix<double, kX, kU>;
 using VecX = Eigen::Matrix<double, kX, 1>;
 using VecU = Eigen::Matrix<double, kU, 1>;
 
-// a random problem shaped like the MPC's: a lightly unstable plant, positive definite costs with a cross
-// term, the first 2 inputs boxed by +-umax (rows 0-3), 4 random general rows on state and inputs 0-1
-// (rows 4-7, offsets `row_room`) softened by inputs 2 and 3, which rows 8-9 keep >= -row_room, so that
-// every problem is feasible
+// a random time-varying problem shaped like the MPC's: a lightly unstable plant with an affine term,
+// positive definite costs with a cross term, the first 2 inputs boxed by +-umax (rows 0-3), 4 random
+// general rows on state and inputs 0-1 (rows 4-7, offsets near `row_room`) softened by inputs 2 and 3,
+// which rows 8-9 keep >= -row_room, so that every problem is feasible. Every stage's data differ, so
+// that a stage's data mapped into a neighbour's rows or variables changes the solution.
 struct Problem {
   int n = 20;
-  MatX a, q, p;
-  MatXU b, m;
-  Eigen::Matrix<double, kU, kU> r;
-  Eigen::Matrix<double, kC, kX> cc;
-  Eigen::Matrix<double, kC, kU> dd;
-  Eigen::Matrix<double, kC, 1> e;
-  VecX x0, ql;
-  VecU rl;
+  std::vector<Horizon::Stage> st;
+  MatX p;
+  VecX x0;
 };
 
 Problem randomProblem(std::mt19937& rng, double umax, double row_room) {
@@ -47,77 +43,79 @@ Problem randomProblem(std::mt19937& rng, double umax, double row_room) {
     }
   };
   Problem pr;
-  rnd(pr.a, 0.03);
-  pr.a += 1.0 * MatX::Identity();
-  rnd(pr.b, 0.3);
-  pr.b.rightCols<2>().setZero();  // inputs 2 and 3 are violations, as in the MPC: no effect on the plant
-  MatX lq;
-  rnd(lq, 0.3);
-  pr.q = lq * lq.transpose() + 0.5 * MatX::Identity();
-  Eigen::Matrix<double, kU, kU> lr;
-  rnd(lr, 0.3);
-  pr.r = lr * lr.transpose() + 0.5 * Eigen::Matrix<double, kU, kU>::Identity();
-  rnd(pr.m, 0.05);
-  pr.p = 3 * pr.q;
-  rnd(pr.x0, 1.0);
-  rnd(pr.ql, 0.1);
-  rnd(pr.rl, 0.1);
-  pr.cc.setZero();
-  pr.dd.setZero();
-  pr.dd(0, 0) = 1;
-  pr.dd(1, 0) = -1;
-  pr.dd(2, 1) = 1;
-  pr.dd(3, 1) = -1;
-  for (int i = 0; i < 4; ++i) pr.e(i) = umax;
-  for (int i = 4; i < 8; ++i) {
-    for (int j = 0; j < kX; ++j) pr.cc(i, j) = 0.3 * nd(rng);
-    for (int j = 0; j < 2; ++j) pr.dd(i, j) = 0.3 * nd(rng);
-    pr.dd(i, i < 6 ? 2 : 3) = -1;  // softened by inputs 2 and 3, as the MPC's alpha_e and V rows
-    pr.e(i) = row_room;
+  pr.st.resize(pr.n);
+  MatX a0;
+  rnd(a0, 0.03);
+  a0 += MatX::Identity();
+  MatXU b0;
+  rnd(b0, 0.3);
+  for (int k = 0; k < pr.n; ++k) {
+    Horizon::Stage& g = pr.st[k];
+    MatX da;
+    rnd(da, 0.005);
+    g.a = a0 + da;
+    MatXU db;
+    rnd(db, 0.05);
+    g.b = b0 + db;
+    g.b.rightCols<2>().setZero();  // inputs 2 and 3 are violations, as in the MPC: no effect on the plant
+    rnd(g.c, 0.02);
+    MatX lq;
+    rnd(lq, 0.3);
+    g.q = lq * lq.transpose() + 0.5 * MatX::Identity();
+    Eigen::Matrix<double, kU, kU> lr;
+    rnd(lr, 0.3);
+    g.r = lr * lr.transpose() + 0.5 * Eigen::Matrix<double, kU, kU>::Identity();
+    rnd(g.m, 0.05);
+    rnd(g.ql, 0.1);
+    rnd(g.rl, 0.1);
+    g.cc.setZero();
+    g.dd.setZero();
+    g.dd(0, 0) = 1;
+    g.dd(1, 0) = -1;
+    g.dd(2, 1) = 1;
+    g.dd(3, 1) = -1;
+    for (int i = 0; i < 4; ++i) g.e(i) = umax * (1 + 0.1 * nd(rng) * (umax < 100));
+    for (int i = 4; i < 8; ++i) {
+      for (int j = 0; j < kX; ++j) g.cc(i, j) = 0.3 * nd(rng);
+      for (int j = 0; j < 2; ++j) g.dd(i, j) = 0.3 * nd(rng);
+      g.dd(i, i < 6 ? 2 : 3) = -1;  // softened by inputs 2 and 3, as the MPC's alpha_e and V rows
+      g.e(i) = row_room * (1 + 0.2 * std::abs(nd(rng)));
+    }
+    g.dd(8, 2) = -1;
+    g.dd(9, 3) = -1;
+    g.e(8) = g.e(9) = row_room;
   }
-  pr.dd(8, 2) = -1;
-  pr.dd(9, 3) = -1;
-  pr.e(8) = pr.e(9) = row_room;
+  pr.p = 3 * pr.st.back().q;
+  rnd(pr.x0, 1.0);
   return pr;
 }
 
 void fill(const Problem& pr, Horizon* h) {
   h->setStages(pr.n);
-  for (int k = 0; k < pr.n; ++k) {
-    Horizon::Stage& g = h->stage(k);
-    g.a = pr.a;
-    g.b = pr.b;
-    g.c.setZero();
-    g.q = pr.q;
-    g.m = pr.m;
-    g.r = pr.r;
-    g.ql = pr.ql;
-    g.rl = pr.rl;
-    g.cc = pr.cc;
-    g.dd = pr.dd;
-    g.e = pr.e;
-  }
+  for (int k = 0; k < pr.n; ++k) h->stage(k) = pr.st[k];
   h->terminalP() = pr.p;
   h->terminalLinear().setZero();
   h->initialState() = pr.x0;
 }
 
-// finite-horizon LQR with cross and linear terms by the textbook backward recursion on the affine value
-// function V_k(z) = 1/2 z' P z + p' z, then the rollout: u_0 .. u_{N-1}
+// finite-horizon LQR of the time-varying affine problem by the textbook backward recursion on the
+// value function V_k(z) = 1/2 z' P z + p' z, then the rollout: u_0 .. u_{N-1}
 std::vector<VecU> lqrInputs(const Problem& pr) {
   std::vector<Eigen::Matrix<double, kU, kX>> gain(pr.n);
   std::vector<VecU> ff(pr.n);
   MatX p = pr.p;
   VecX pl = VecX::Zero();
   for (int k = pr.n - 1; k >= 0; --k) {
-    const Eigen::Matrix<double, kU, kU> huu = pr.r + pr.b.transpose() * p * pr.b;
-    const Eigen::Matrix<double, kU, kX> hux = pr.m.transpose() + pr.b.transpose() * p * pr.a;
-    const VecU hu = pr.rl + pr.b.transpose() * pl;
+    const Horizon::Stage& g = pr.st[k];
+    const VecX pc = p * g.c + pl;  // the next value's gradient at the affine term
+    const Eigen::Matrix<double, kU, kU> huu = g.r + g.b.transpose() * p * g.b;
+    const Eigen::Matrix<double, kU, kX> hux = g.m.transpose() + g.b.transpose() * p * g.a;
+    const VecU hu = g.rl + g.b.transpose() * pc;
     const Eigen::LDLT<Eigen::Matrix<double, kU, kU>> f(huu);
     gain[k] = f.solve(hux);
     ff[k] = f.solve(hu);
-    const MatX hxx = pr.q + pr.a.transpose() * p * pr.a;
-    const VecX hx = pr.ql + pr.a.transpose() * pl;
+    const MatX hxx = g.q + g.a.transpose() * p * g.a;
+    const VecX hx = g.ql + g.a.transpose() * pc;
     p = hxx - hux.transpose() * gain[k];
     p = 0.5 * (p + p.transpose()).eval();
     pl = hx - hux.transpose() * ff[k];
@@ -126,7 +124,7 @@ std::vector<VecU> lqrInputs(const Problem& pr) {
   VecX z = pr.x0;
   for (int k = 0; k < pr.n; ++k) {
     u[k] = -gain[k] * z - ff[k];
-    z = pr.a * z + pr.b * u[k];
+    z = pr.st[k].a * z + pr.st[k].b * u[k] + pr.st[k].c;
   }
   return u;
 }
@@ -145,7 +143,7 @@ TEST(StructuredHorizon, InactiveLimitsReproduceFiniteHorizonLqr) {
   fill(pr, &h);
   Structured s;
   std::string error;
-  ASSERT_TRUE(s.setup(h, StructuredIpmSettings(), &error)) << error;
+  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
   const StructuredHorizonResult res = s.solve(false, 0, 100);
   ASSERT_EQ(res.status, SolveStatus::Solved) << res.message;
   const std::vector<VecU> ref = lqrInputs(pr);
@@ -166,12 +164,18 @@ TEST(StructuredHorizon, AgreesWithTheRiccatiIpmWhereTheLimitsBind) {
     ASSERT_TRUE(usable(ref.status)) << "trial " << trial << ": status " << static_cast<int>(ref.status);
     Structured s;
     std::string error;
-    ASSERT_TRUE(s.setup(h, StructuredIpmSettings(), &error)) << error;
+    // tighter than the MPC's 1e-9: the comparison is of the optima, which some draws leave
+    // ill-conditioned enough that 1e-9 moves an input by 2e-6
+    StructuredIpmSettings tight = recedingHorizonIpmSettings();
+    tight.tol = 1e-12;
+    ASSERT_TRUE(s.setup(h, tight, &error)) << error;
     const StructuredHorizonResult res = s.solve(false, 0, 200);
     ASSERT_EQ(res.status, SolveStatus::Solved) << "trial " << trial << ": " << res.message;
     bool bound = false;
     for (int k = 0; k < pr.n; ++k) {
-      EXPECT_LT((s.input(k) - h.input(k)).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial << " stage " << k;
+      EXPECT_LT((s.input(k) - h.input(k)).cwiseAbs().maxCoeff(), 1e-6)
+          << "trial " << trial << " stage " << k << ", riccati status " << static_cast<int>(ref.status) << " in "
+          << ref.iterations << " iterations (mu " << ref.mu << "), structured in " << res.iterations;
       EXPECT_GT(s.slack(k).minCoeff(), -1e-8) << "trial " << trial << " stage " << k;
       bound = bound || h.slack(k).minCoeff() < 1e-6;
     }
@@ -187,13 +191,17 @@ TEST(StructuredHorizon, WarmStartFromTheShiftedSolutionConverges) {
   fill(pr, &h);
   Structured s;
   std::string error;
-  ASSERT_TRUE(s.setup(h, StructuredIpmSettings(), &error)) << error;
+  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
   const StructuredHorizonResult cold = s.solve(false, 0, 200);
   ASSERT_EQ(cold.status, SolveStatus::Solved);
   // the plant moves one step under the first input; the next update starts from there
-  h.initialState() = pr.a * pr.x0 + pr.b * s.input(0);
+  // and the horizon recedes: stage k takes stage k + 1's data, the last stage's repeat
+  h.initialState() = pr.st[0].a * pr.x0 + pr.st[0].b * s.input(0) + pr.st[0].c;
+  for (int k = 0; k + 1 < pr.n; ++k) h.stage(k) = pr.st[k + 1];
   const StructuredHorizonResult warm = s.solve(true, 0, 200);
   ASSERT_EQ(warm.status, SolveStatus::Solved);
+  // the shifted start is close to the new optimum: a broken shift would cost a cold start's iterations
+  EXPECT_LT(warm.iterations, cold.iterations) << "cold " << cold.iterations << ", warm " << warm.iterations;
   ASSERT_EQ(h.solve(referenceSettings(), false).status, SolveStatus::Solved);
   for (int k = 0; k < pr.n; ++k) EXPECT_LT((s.input(k) - h.input(k)).cwiseAbs().maxCoeff(), 1e-6) << k;
 }
@@ -205,12 +213,32 @@ TEST(StructuredHorizon, IterationLimitAndTimeBudgetAreStatuses) {
   fill(pr, &h);
   Structured s;
   std::string error;
-  ASSERT_TRUE(s.setup(h, StructuredIpmSettings(), &error)) << error;
+  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
   EXPECT_EQ(s.solve(false, 0, 2).status, SolveStatus::IterationLimit);
   const StructuredHorizonResult late = s.solve(false, 1e-9, 200);  // over budget before the first step
   EXPECT_EQ(late.status, SolveStatus::IterationLimit);
   EXPECT_TRUE(late.timed_out);
   EXPECT_EQ(s.solve(false, 0, 200).status, SolveStatus::Solved);  // and nothing left behind
+}
+
+TEST(StructuredHorizon, ALimitThatVanishesSetsTheSolverUpAgain) {
+  // an actuator without a range gives an infinite bound: the row stops being a row, the KKT layout
+  // changes, and the solve must still be right (the Riccati IPM treats the bound as very far)
+  std::mt19937 rng(13);
+  const Problem pr = randomProblem(rng, 0.5, 0.4);
+  Horizon h(pr.n);
+  fill(pr, &h);
+  Structured s;
+  std::string error;
+  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
+  ASSERT_EQ(s.solve(false, 0, 200).status, SolveStatus::Solved);
+  for (int k = 0; k < pr.n; ++k) h.stage(k).e(0) = INFINITY;
+  const StructuredHorizonResult r = s.solve(true, 0, 200);
+  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+  EXPECT_TRUE(r.resetup);
+  for (int k = 0; k < pr.n; ++k) h.stage(k).e(0) = 1e6;
+  ASSERT_TRUE(usable(h.solve(referenceSettings(), false).status));
+  for (int k = 0; k < pr.n; ++k) EXPECT_LT((s.input(k) - h.input(k)).cwiseAbs().maxCoeff(), 1e-6) << k;
 }
 
 }  // namespace
