@@ -1,6 +1,7 @@
 #include "eval/yaml_reader.h"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -364,7 +365,13 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
       } else if (i == 0 && (line.compare(0, 3, "---") == 0 || line.compare(0, 3, "...") == 0) && blankAt(line, 3)) {
         i += 2;
       } else if (c == '&' || c == '!' || c == '*') {
-        while (!blankAt(line, i + 1)) ++i;  // an anchor, tag or alias: a token may follow
+        // an anchor, tag or alias, after which a token may follow. It ends at a blank or a flow
+        // indicator (a verbatim tag !<...> at its '>'), so a comma right after it is caught
+        if (c == '!' && i + 1 < line.size() && line[i + 1] == '<') {
+          while (i + 1 < line.size() && line[i] != '>') ++i;
+        } else {
+          while (!blankAt(line, i + 1) && std::strchr(",[]{}", line[i + 1]) == nullptr) ++i;
+        }
       } else if (c == '|' || c == '>') {
         block_parent = static_cast<int>(indent);
         break;
