@@ -168,9 +168,11 @@ int main(int argc, char** argv) {
       s.tube.solver = solver == 0 ? TubeSolver::Ipopt : TubeSolver::Structured;
       // the fast planner: P1 by the structured solver too (the IPOPT runs keep the scenario's P1)
       if (solver == 1) s.p1.solver = SpeedProfileSettings::Solver::Structured;
-      // the IPOPT runs go on into the refinement with forward.yaml's settings (the defaults), timed apart
-      s.refine = RefineSettings();
-      s.refine.enabled = solver == 0;
+      // both go on into the refinement, timed apart: the IPOPT runs by IPOPT, the structured runs by the
+      // structured interior point; with the scenario's refine settings, or the defaults if it refines not
+      if (!s.refine.enabled) s.refine = RefineSettings();
+      s.refine.enabled = true;
+      s.refine.structured = solver == 1;
       const PlanResult res = planTransition(params, path, sc.boundary, s);
       Row row;
       row.n = n;
@@ -212,11 +214,16 @@ int main(int argc, char** argv) {
     std::printf("%6ld %10.4f %6s %10.4f %6s %8.1f %10.3f %10.3f\n", rows[i].n, a, its(rows_ipopt[i].ipopt).c_str(), b,
                 its(rows[i].ipopt).c_str(), b > 0 ? a / b : 0.0, rows_ipopt[i].total, rows[i].total);
   }
-  std::printf("\nthe refinement stage after Algorithm 1 (IPOPT runs above, forward.yaml's refine settings):\n");
-  std::printf("%6s %12s %12s %6s %12s %s\n", "N", "Alg. 1 [s]", "refine [s]", "its", "plan [s]", "status");
-  for (const auto& r : rows_ipopt) {
-    std::printf("%6ld %12.3f %12.3f %6d %12.3f %s\n", r.n, r.total, r.refine, r.refine_its, r.total + r.refine,
-                r.refine_status.c_str());
+  std::printf("\nthe refinement stage after Algorithm 1 (the scenario's refine settings, else the defaults), by IPOPT after the IPOPT "
+              "runs and by the structured interior point after the structured runs:\n");
+  std::printf("%6s | %10s %10s %5s %10s | %10s %10s %5s %10s | %7s %s\n", "N", "Alg.1 [s]", "IPOPT [s]", "its",
+              "plan [s]", "Alg.1 [s]", "struct [s]", "its", "plan [s]", "ratio", "status (IPOPT / structured)");
+  for (size_t i = 0; i < rows.size() && i < rows_ipopt.size(); ++i) {
+    const Row& a = rows_ipopt[i];
+    const Row& b = rows[i];
+    std::printf("%6ld | %10.3f %10.3f %5d %10.3f | %10.3f %10.3f %5d %10.3f | %7.1f %s / %s\n", a.n, a.total, a.refine,
+                a.refine_its, a.total + a.refine, b.total, b.refine, b.refine_its, b.total + b.refine,
+                b.refine > 0 ? a.refine / b.refine : 0.0, a.refine_status.c_str(), b.refine_status.c_str());
   }
   std::printf("targets at N = 1000: refinement <= 1 s, whole plan <= 3 s\n");
   std::printf("(the tables below are the structured runs)\n");

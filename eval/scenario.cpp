@@ -147,6 +147,7 @@ void readRefine(YamlMap m, RefineSettings* s) {
   s->torque_rate_weight = m.number("torque_rate_weight", s->torque_rate_weight, 0, 1e6);
   s->thrust_rate_weight = m.number("thrust_rate_weight", s->thrust_rate_weight, 0, 1e6);
   s->final_trim = m.boolean("final_trim", s->final_trim);
+  s->structured = m.string("solver", s->structured ? "structured" : "ipopt", {"ipopt", "structured"}) == "structured";
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 100000));
   s->max_cpu_s = m.number("max_cpu_s", s->max_cpu_s, 0.01, 1e5);
   s->tol = m.number("tol", s->tol, 1e-14, 1e-2);

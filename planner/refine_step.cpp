@@ -33,10 +33,11 @@ void refineStep(const AircraftParams& p, const Path& path, const BoundaryConditi
   RefineResult r = refineTrajectory(p, path, bc, lim, s.refine, res->plan);
   res->time_total += r.time_s;
   if (log) {
-    log(strprintf("refinement (full dynamics, %zu nodes): %s in %d IPOPT iterations, objective %.6f (energy %.6f + "
+    log(strprintf("refinement (full dynamics, %zu nodes): %s in %d %s iterations, objective %.6f (energy %.6f + "
                   "w_t x %.3f s) = %.4f x P1, plus path term %.3g and regularisation %.3g; max |alt - path| %.3f m, "
                   "%.3f s",
-                  res->plan.size(), toString(r.status), r.iterations, r.objective, r.energy_term, r.duration,
+                  res->plan.size(), toString(r.status), r.iterations, s.refine.structured ? "structured IPM" : "IPOPT",
+                  r.objective, r.energy_term, r.duration,
                   res->p1_objective > 0 ? r.objective / res->p1_objective : 0.0, r.path_term, r.regularisation,
                   r.max_path_dev, r.time_s));
   }

@@ -18,6 +18,8 @@
 #include "planner/ipopt_status.h"
 #include "planner/longitudinal_dynamics.h"
 #include "planner/refinement_nlp.h"
+#include "planner/structured_ipm.h"
+#include "planner/tnlp_stage_program.h"
 
 namespace tiltwing {
 
@@ -57,6 +59,58 @@ StageOutcome solveStage(CollocationNlp* nlp, const RefineSettings& s) {
   out.status = ipoptStatus(st, "refine", &out.message);
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   if (Ipopt::IsValid(stats)) out.iterations = stats->IterationCount();
+  return out;
+}
+
+// The same program by the block-tridiagonal interior point: stage k holds node k's variables and the rows
+// of step k and node k; t_f, in every step's defects, is the one global variable. The solution goes back
+// into `nlp` as IPOPT's finalize_solution would put it.
+StageOutcome solveStageStructured(CollocationNlp* nlp, const RefineSettings& s) {
+  StageOutcome out;
+  const int n = nlp->numVars(), m = nlp->numRows(), nodes = nlp->nodes(), steps = nodes - 1;
+  constexpr int kV = CollocationNlp::kVarsPerNode;
+  std::vector<int> vs(n), vl(n), rs(m);
+  for (int i = 0; i < n; ++i) {
+    vs[i] = i == nlp->tfIndex() ? -1 : i / kV;
+    vl[i] = i == nlp->tfIndex() ? 0 : i % kV;
+  }
+  for (int r = 0; r < m; ++r) {
+    const int node_rows = CollocationNlp::kDefects * steps;
+    rs[r] = r < node_rows ? r / CollocationNlp::kDefects : (r - node_rows) / CollocationNlp::kNodeRows;
+  }
+  // the time limit as IPOPT's, on the wall clock: a failing solve ends, never hangs
+  struct TimedProgram : ScaledTnlpStageProgram {
+    using ScaledTnlpStageProgram::ScaledTnlpStageProgram;
+    Clock::time_point deadline;
+    bool stopRequested() override { return cancelRequested() || Clock::now() > deadline; }
+  } prog(*nlp, nodes, std::move(vs), std::move(vl), std::move(rs));
+  prog.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.max_cpu_s));
+  StructuredIpmSettings is;
+  is.nonconvex = true;
+  is.max_iter = s.max_iter;
+  is.tol = s.tol;
+  is.feas_tol = 1e-9;
+  is.print_level = s.print_level;
+  StructuredIpm<kV, CollocationNlp::kDefects> ipm(is);
+  std::string error;
+  if (!ipm.setup(prog, &error)) {
+    out.message = "structured interior point: " + error;
+    return out;
+  }
+  IpmPoint point;
+  const StructuredIpmResult r = ipm.solve(prog, &point, false);
+  if (r.cancelled) throwIfCancelled("the refinement stage (structured interior point)");
+  out.status = r.status;
+  out.iterations = r.iterations;
+  const std::string why = r.cancelled ? "the time limit max_cpu_s = " + std::to_string(s.max_cpu_s) + " s" : r.message;
+  out.message = "structured interior point: " + std::string(toString(r.status)) + " after " +
+                std::to_string(r.iterations) + " iterations" + (why.empty() ? "" : " (" + why + ")");
+  if (!point.valid()) return out;
+  std::vector<double> x, lambda, g(m);
+  prog.unscalePoint(point, &x, &lambda);
+  nlp->eval_g(n, x.data(), true, m, g.data());
+  nlp->finalize_solution(r.status == SolveStatus::Solved ? Ipopt::SUCCESS : Ipopt::STOP_AT_ACCEPTABLE_POINT, n,
+                         x.data(), nullptr, nullptr, m, g.data(), lambda.data(), r.objective, nullptr, nullptr);
   return out;
 }
 
@@ -220,7 +274,7 @@ RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const B
   Ipopt::SmartPtr<CollocationNlp> nlp = nlp_raw;
   StageOutcome out;
   try {
-    out = solveStage(nlp_raw, s);
+    out = s.structured ? solveStageStructured(nlp_raw, s) : solveStage(nlp_raw, s);
   } catch (const Cancelled&) {
     throw;
   } catch (const std::exception& e) {

@@ -27,10 +27,13 @@ struct RefineSettings {
   double torque_rate_weight = 1e-3;  // adds w * sum ((M_{k+1} - M_k) / M_bar)^2 (regularisation)
   double thrust_rate_weight = 1e-3;  // adds w * sum ((T_{k+1} - T_k) / T_bar)^2 (regularisation)
   bool final_trim = true;          // end on the path's slope with the wing at rest (tilt rate 0)
-  int max_iter = 1000;             // IPOPT iteration limit per stage
-  double max_cpu_s = 60;           // IPOPT CPU-time limit per stage [s]: a failing solve ends, never hangs
-  double tol = 1e-8;               // IPOPT tolerance
-  int print_level = 0;             // IPOPT output (0: none)
+  bool structured = false;         // `solver: structured`: the block-tridiagonal interior point instead of
+                                   // IPOPT (`ipopt`, the default and the cross-check)
+  int max_iter = 1000;             // iteration limit per stage
+  double max_cpu_s = 60;           // time limit per stage [s] (IPOPT: CPU, structured: wall clock): a
+                                   // failing solve ends, never hangs
+  double tol = 1e-8;               // tolerance (the structured solver's is IPOPT's, on the same scaling)
+  int print_level = 0;             // solver output (0: none; structured: > 0 one line per iteration)
 };
 
 /// Limits the refined plan must respect (from the aircraft, the tube settings and the margins).

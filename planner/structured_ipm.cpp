@@ -4,7 +4,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+
+#include <Eigen/Cholesky>
 
 #include "planner/block_tridiagonal.h"
 
@@ -32,7 +35,8 @@ struct StructuredIpm<NX, NE>::Work {
   using Vec = typename Kkt::Vec;
 
   int n = 0, m = 0, stages = 0, nj = 0, nh = 0, ncomp = 0;
-  std::vector<int> kidx;              // (n) KKT index of variable i: stage * NB + slot
+  int ng = 0;                         // global (border) variables, at most NB
+  std::vector<int> kidx;              // (n) KKT index of variable i: stage * NB + slot; a global's K * NB + g
   std::vector<int> yidx;              // (m) KKT index of an equality row's multiplier, -1 for the others
   std::vector<char> fixed, has_xl, has_xu, eq, has_gl, has_gu, used;  // used: (stages * NB) slots
   std::vector<double> xl, xu, gl, gu;
@@ -49,6 +53,13 @@ struct StructuredIpm<NX, NE>::Work {
   std::vector<double> ax, as, azl, azu, avl, avu;  // affine (predictor) direction
   typename Kkt::Vecs rhs, sol, res, corr, regd;
   Kkt kkt;
+  // the border of the global variables: column g of the KKT matrix over the blocks, its corner (the
+  // globals' own rows), U_g = A^{-1} border_g and the Schur complement S = corner - border^T U
+  std::vector<typename Kkt::Vecs> border, bsol;  // (ng) x (K) blocks
+  Eigen::Matrix<double, NB, NB> corner = Eigen::Matrix<double, NB, NB>::Zero();
+  Eigen::MatrixXd schur;                          // (ng x ng)
+  Eigen::LLT<Eigen::MatrixXd> schur_llt;
+  Eigen::VectorXd gtmp;                           // (ng)
   // where each callback entry lands in the KKT matrix, resolved once in setup() (the blocks never move):
   // `a` the entry, `b` its mirror inside a diagonal block (nullptr: none), a == nullptr: not assembled
   struct Target {
@@ -65,6 +76,13 @@ struct StructuredIpm<NX, NE>::Work {
   std::vector<std::pair<double*, double>> fixed_diag;  // unused slots and fixed variables: a constant pivot
 
   Target target(int i, int j) {
+    const int kb = stages * NB;
+    if (i >= kb && j >= kb) {
+      const int gi = i - kb, gj = j - kb;
+      return {&corner(gi, gj), gi != gj ? &corner(gj, gi) : nullptr};
+    }
+    if (i >= kb) return {&border[i - kb][j / NB](j % NB), nullptr};
+    if (j >= kb) return {&border[j - kb][i / NB](i % NB), nullptr};
     const int bi = i / NB, bj = j / NB, si = i % NB, sj = j % NB;
     if (bi == bj) return {&kkt.diag(bi)(si, sj), si != sj ? &kkt.diag(bi)(sj, si) : nullptr};
     if (bi == bj + 1) return {&kkt.sub(bj)(si, sj), nullptr};
@@ -75,6 +93,59 @@ struct StructuredIpm<NX, NE>::Work {
     if (t.b) *t.b += v;
   }
   double* flat(typename Kkt::Vecs& v) { return v[0].data(); }
+
+  void setZero() {
+    kkt.setZero();
+    for (auto& b : border)
+      for (auto& v : b) v.setZero();
+    corner.setZero();
+  }
+  // A's factor, then the globals' Schur complement, which must be positive definite (they are primal)
+  bool factorize() {
+    if (!kkt.factorize(NX)) return false;
+    if (ng == 0) return true;
+    for (int g = 0; g < ng; ++g) {
+      bsol[g] = border[g];
+      kkt.solve(bsol[g].data());
+    }
+    for (int g = 0; g < ng; ++g) {
+      for (int h = 0; h <= g; ++h) {
+        double d = 0;
+        for (int k = 0; k < stages; ++k) d += border[g][k].dot(bsol[h][k]);
+        schur(g, h) = schur(h, g) = corner(g, h) - d;
+      }
+    }
+    schur_llt.compute(schur);
+    return schur_llt.info() == Eigen::Success && std::isfinite(schur(0, 0));
+  }
+  // solves in place; x has stages + 1 blocks, the last holding the globals
+  void solve(Vec* x) {
+    kkt.solve(x);
+    if (ng == 0) return;
+    for (int g = 0; g < ng; ++g) {
+      double d = 0;
+      for (int k = 0; k < stages; ++k) d += border[g][k].dot(x[k]);
+      gtmp(g) = x[stages](g) - d;
+    }
+    schur_llt.solveInPlace(gtmp);
+    for (int g = 0; g < ng; ++g) {
+      for (int k = 0; k < stages; ++k) x[k] -= gtmp(g) * bsol[g][k];
+      x[stages](g) = gtmp(g);
+    }
+  }
+  // y = K x over the blocks and the border
+  void multiply(const Vec* x, Vec* y) {
+    kkt.multiply(x, y);
+    y[stages].setZero();
+    for (int g = 0; g < ng; ++g) {
+      double d = 0;
+      for (int k = 0; k < stages; ++k) {
+        y[k] += x[stages](g) * border[g][k];
+        d += border[g][k].dot(x[k]);
+      }
+      y[stages](g) = d + corner.row(g).head(ng).transpose().dot(x[stages].head(ng));
+    }
+  }
   static_assert(sizeof(Vec) == NB * sizeof(double), "KKT vectors are indexed as one flat array");
 };
 
@@ -100,11 +171,24 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.kidx.assign(n, 0);
   w.used.assign(static_cast<size_t>(K) * NB, 0);
   std::vector<int> vst(n), vsl(n);
+  w.ng = 0;
+  std::vector<char> gused(NB, 0);
   for (int i = 0; i < n; ++i) {
     vst[i] = prog.varStage(i);
     vsl[i] = prog.varSlot(i);
+    if (vst[i] == -1) {
+      // a global variable: its slot is its index in the border
+      if (vsl[i] < 0 || vsl[i] >= NB || gused[vsl[i]]) return fail("global variable " + std::to_string(i) + " has a bad or repeated index");
+      gused[vsl[i]] = 1;
+      w.ng = std::max(w.ng, vsl[i] + 1);
+      continue;
+    }
     if (vst[i] < 0 || vst[i] >= K || vsl[i] < 0 || vsl[i] >= NX) return fail("variable " + std::to_string(i) + " outside the stages");
   }
+  for (int g = 0; g < w.ng; ++g) {
+    if (!gused[g]) return fail("the global variables' indices have a gap");
+  }
+  auto global = [&](int i) { return vst[i] == -1; };
   w.nj = prog.jacobianNonzeros();
   w.nh = prog.hessianNonzeros();
   w.jrow.resize(w.nj);
@@ -122,12 +206,12 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   for (int e = 0; e < w.nj; ++e) {
     const int r = w.jrow[e], c = w.jcol[e];
     if (r < 0 || r >= m || c < 0 || c >= n) return fail("Jacobian entry out of range");
-    if (vst[c] == prog.rowStage(r) + 1) coupled[vsl[c]] = 1;
+    if (!global(c) && vst[c] == prog.rowStage(r) + 1) coupled[vsl[c]] = 1;
   }
   for (int e = 0; e < w.nh; ++e) {
     const int a = w.hrow[e], b = w.hcol[e];
     if (a < 0 || a >= n || b < 0 || b >= n) return fail("Hessian entry out of range");
-    if (vst[a] != vst[b]) coupled[vst[a] > vst[b] ? vsl[a] : vsl[b]] = 1;
+    if (!global(a) && !global(b) && vst[a] != vst[b]) coupled[vst[a] > vst[b] ? vsl[a] : vsl[b]] = 1;
   }
   std::array<int, NX> slot_of{};
   int nc = 0;
@@ -141,6 +225,10 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.kkt.setCoupledRows(nc);
   for (int i = 0; i < n; ++i) {
     const int st = vst[i], sl = vsl[i];
+    if (global(i)) {
+      w.kidx[i] = K * NB + sl;
+      continue;
+    }
     w.kidx[i] = st * NB + slot_of[sl];
     if (w.used[w.kidx[i]]) return fail("two variables share stage " + std::to_string(st) + " slot " + std::to_string(sl));
     w.used[w.kidx[i]] = 1;
@@ -188,7 +276,7 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.row_ptr.assign(m + 1, 0);
   for (int e = 0; e < w.nj; ++e) {
     const int r = w.jrow[e], c = w.jcol[e];
-    const int d = vst[c] - prog.rowStage(r);
+    const int d = global(c) ? 0 : vst[c] - prog.rowStage(r);
     if (d < 0 || d > 1) return fail("row " + std::to_string(r) + " reaches beyond its stage and the next");
     ++w.row_ptr[r + 1];
   }
@@ -199,7 +287,7 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     for (int e = 0; e < w.nj; ++e) w.row_ent[fill[w.jrow[e]]++] = e;
   }
   for (int e = 0; e < w.nh; ++e) {
-    if (std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
+    if (!global(w.hrow[e]) && !global(w.hcol[e]) && std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
   }
   for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.isxl, &w.isxu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
     v->assign(n, 0.0);
@@ -207,7 +295,12 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
                   &w.dvl, &w.dvu, &w.as, &w.avl, &w.avu})
     v->assign(m, 0.0);
   w.kkt.resize(K);
-  for (auto* v : {&w.rhs, &w.sol, &w.res, &w.corr, &w.regd}) v->assign(K, Work::Vec::Zero());
+  // one block more than the stages: the globals' part of every KKT vector
+  for (auto* v : {&w.rhs, &w.sol, &w.res, &w.corr, &w.regd}) v->assign(K + 1, Work::Vec::Zero());
+  w.border.assign(w.ng, typename Work::Kkt::Vecs(K, Work::Vec::Zero()));
+  w.bsol.assign(w.ng, typename Work::Kkt::Vecs(K, Work::Vec::Zero()));
+  w.schur.setZero(w.ng, w.ng);
+  w.gtmp.setZero(w.ng);
   // the KKT targets of every entry
   using Target = typename Work::Target;
   w.fixed_diag.clear();
@@ -217,7 +310,7 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.xdiag.assign(n, nullptr);
   for (int i = 0; i < n; ++i) {
     const int I = w.kidx[i];
-    double* d = &w.kkt.diag(I / NB)(I % NB, I % NB);
+    double* d = I >= K * NB ? &w.corner(I - K * NB, I - K * NB) : &w.kkt.diag(I / NB)(I % NB, I % NB);
     if (w.fixed[i]) {
       w.fixed_diag.emplace_back(d, 1.0);
     } else {
@@ -414,6 +507,8 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     w.ssu[r] = w.gu[r] - w.s[r];
   }
   double reg_p = s_.reg_primal, reg_d = s_.reg_dual;
+  double reg_p_last = 0;  // nonconvex: the last iteration's inertia correction
+  double mu_b = 0.1;      // nonconvex: the barrier parameter (IPOPT's mu_init)
   const double ncomp = std::max(1, w.ncomp);
   double pinf = 0, dinf = 0, cinf = 0, mu = 0;
   double pinf_hist[6] = {0, 0, 0, 0, 0, 0};
@@ -570,10 +665,11 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       w.sigs[r] = sg;
     }
     bool factored = false;
-    for (int attempt = 0; attempt < 8 && !factored; ++attempt) {
-      w.kkt.setZero();
+    const int attempts = s_.nonconvex ? 40 : 8;
+    for (int attempt = 0; attempt < attempts && !factored; ++attempt) {
+      w.setZero();
       double* regd = w.flat(w.regd);
-      std::fill(regd, regd + K * NB, 0.0);
+      std::fill(regd, regd + (K + 1) * NB, 0.0);
       for (const auto& [ptr, v] : w.fixed_diag) *ptr = v;
       for (int i = 0; i < n; ++i) {
         if (!w.xdiag[i]) continue;
@@ -604,14 +700,27 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       }
       auto t1 = clock::now();
       timing_.assemble_s += seconds(t0, t1);
-      factored = w.kkt.factorize(NX);
+      factored = w.factorize();
       timing_.factor_s += seconds(t1, clock::now());
       ++timing_.factorizations;
       t0 = clock::now();
       // a pivot of the wrong sign: rounding in a nearly singular block; regularise both blocks more
-      if (!factored) {
+      if (!factored && !s_.nonconvex) {
         reg_p = std::max(reg_p * 100, 1e-8);
         reg_d = std::max(reg_d * 100, 1e-8);
+      } else if (!factored) {
+        // a nonconvex program: wrong inertia is negative curvature of the Lagrangian. Convexify the primal
+        // block only, as IPOPT does: start at a third of the last correction (1e-4 without one), then x8
+        // (x100 the first time); the dual block only when the primal correction is exhausted
+        if (reg_p <= s_.reg_primal) {
+          reg_p = reg_p_last > 0 ? std::max(s_.reg_primal, reg_p_last / 3) : 1e-4;
+        } else {
+          reg_p *= reg_p_last > 0 ? 8 : 100;
+        }
+        if (reg_p > 1e20) {
+          reg_p = s_.reg_primal;
+          reg_d = std::max(reg_d * 100, 1e-8);
+        }
       }
     }
     if (!factored) {
@@ -634,7 +743,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     auto direction = [&](bool refine) {
       auto ts = clock::now();
       double* rhs = w.flat(w.rhs);
-      std::fill(rhs, rhs + K * NB, 0.0);
+      std::fill(rhs, rhs + (K + 1) * NB, 0.0);
       for (int r = 0; r < m; ++r) {
         if (w.eq[r]) {
           rhs[w.yidx[r]] = -w.rp[r];
@@ -660,24 +769,24 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
           rhs[w.kidx[w.jcol[e]]] += w.jval[e] * cr;
         }
       }
-      for (int k = 0; k < K; ++k) w.sol[k] = w.rhs[k];
-      w.kkt.solve(w.sol.data());
+      for (int k = 0; k <= K; ++k) w.sol[k] = w.rhs[k];
+      w.solve(w.sol.data());
       ++timing_.solves;
       // iterative refinement against the matrix without its static regularisation, while the residual is
       // not yet small against the right-hand side (the predictor only steers the centring: none)
       double rhs_norm = 0;
-      for (int k = 0; refine && k < K; ++k) rhs_norm = std::max(rhs_norm, w.rhs[k].template lpNorm<Eigen::Infinity>());
+      for (int k = 0; refine && k <= K; ++k) rhs_norm = std::max(rhs_norm, w.rhs[k].template lpNorm<Eigen::Infinity>());
       for (int rf = 0; refine && rf < s_.refinement_steps; ++rf) {
-        w.kkt.multiply(w.sol.data(), w.res.data());
+        w.multiply(w.sol.data(), w.res.data());
         double res_norm = 0;
-        for (int k = 0; k < K; ++k) {
+        for (int k = 0; k <= K; ++k) {
           w.corr[k] = w.rhs[k] - w.res[k] + w.regd[k].cwiseProduct(w.sol[k]);
           res_norm = std::max(res_norm, w.corr[k].template lpNorm<Eigen::Infinity>());
         }
         if (res_norm <= s_.refinement_tol * rhs_norm) break;
-        w.kkt.solve(w.corr.data());
+        w.solve(w.corr.data());
         ++timing_.solves;
-        for (int k = 0; k < K; ++k) w.sol[k] += w.corr[k];
+        for (int k = 0; k <= K; ++k) w.sol[k] += w.corr[k];
       }
       const double* sol = w.flat(w.sol);
       for (int i = 0; i < n; ++i) w.dx[i] = w.fixed[i] ? 0 : sol[w.kidx[i]];
@@ -735,45 +844,81 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       *ad = b;
     };
 
-    // ---- predictor (affine scaling)
-    for (int i = 0; i < n; ++i) {
-      w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] : 0;
-      w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] : 0;
+    double ap = 1, ad = 1, sigma = 0;
+    if (s_.nonconvex) {
+      // ---- a nonconvex program: IPOPT's monotone barrier (Fiacco-McCormick). mu_b falls once the barrier
+      // problem is solved to 10 mu_b; one Newton step per iteration towards s z = mu_b. The Mehrotra
+      // predictor's estimate of mu from a linearisation misleads far from a solution of a nonconvex program
+      auto barrierError = [&]() {
+        double e = 0;
+        for (int i = 0; i < n; ++i) {
+          if (w.has_xl[i]) e = std::max(e, std::fabs(w.sxl[i] * w.zl[i] - mu_b));
+          if (w.has_xu[i]) e = std::max(e, std::fabs(w.sxu[i] * w.zu[i] - mu_b));
+        }
+        for (int r = 0; r < m; ++r) {
+          if (w.has_gl[r]) e = std::max(e, std::fabs(w.ssl[r] * w.vl[r] - mu_b));
+          if (w.has_gu[r]) e = std::max(e, std::fabs(w.ssu[r] * w.vu[r] - mu_b));
+        }
+        return std::max({res.dual_infeasibility, pinf, e / sc});
+      };
+      const double mu_min = 0.1 * s_.tol;
+      while (mu_b > mu_min && barrierError() <= 10 * mu_b) mu_b = std::max(mu_min, std::min(0.2 * mu_b, std::pow(mu_b, 1.5)));
+      sigma = mu_b;
+      for (int i = 0; i < n; ++i) {
+        w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] - mu_b : 0;
+        w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] - mu_b : 0;
+      }
+      for (int r = 0; r < m; ++r) {
+        w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] - mu_b : 0;
+        w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] - mu_b : 0;
+      }
+      direction(true);
+      stepLengths(std::min(std::max(0.99, 1 - mu_b), 1 - 1e-10), &ap, &ad);
+    } else {
+      // ---- predictor (affine scaling)
+      for (int i = 0; i < n; ++i) {
+        w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] : 0;
+        w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] : 0;
+      }
+      for (int r = 0; r < m; ++r) {
+        w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] : 0;
+        w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
+      }
+      direction(false);
+        stepLengths(1.0, &ap, &ad);
+      double mu_aff = 0;
+      for (int i = 0; i < n; ++i) {
+        if (w.has_xl[i]) mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);
+        if (w.has_xu[i]) mu_aff += (w.sxu[i] - ap * w.dx[i]) * (w.zu[i] + ad * w.dzu[i]);
+      }
+      for (int r = 0; r < m; ++r) {
+        if (w.has_gl[r]) mu_aff += (w.ssl[r] + ap * w.ds[r]) * (w.vl[r] + ad * w.dvl[r]);
+        if (w.has_gu[r]) mu_aff += (w.ssu[r] - ap * w.ds[r]) * (w.vu[r] + ad * w.dvu[r]);
+      }
+      mu_aff /= ncomp;
+      sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
+      // no closer to the boundary than the tolerance asks for: the KKT matrix degenerates as mu -> 0
+      const double target = std::max(sigma * mu, 1e-3 * s_.tol);
+      // ---- corrector: centring plus the second-order term of the predictor
+      for (int i = 0; i < n; ++i) {
+        if (w.has_xl[i]) w.cl[i] += w.dx[i] * w.dzl[i] - target;
+        if (w.has_xu[i]) w.cu[i] += -w.dx[i] * w.dzu[i] - target;
+      }
+      for (int r = 0; r < m; ++r) {
+        if (w.has_gl[r]) w.cvl[r] += w.ds[r] * w.dvl[r] - target;
+        if (w.has_gu[r]) w.cvu[r] += -w.ds[r] * w.dvu[r] - target;
+      }
+      direction(true);
+      // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
+      const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
+      stepLengths(tau, &ap, &ad);
     }
-    for (int r = 0; r < m; ++r) {
-      w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] : 0;
-      w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
-    }
-    direction(false);
-    double ap = 1, ad = 1;
-    stepLengths(1.0, &ap, &ad);
-    double mu_aff = 0;
-    for (int i = 0; i < n; ++i) {
-      if (w.has_xl[i]) mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);
-      if (w.has_xu[i]) mu_aff += (w.sxu[i] - ap * w.dx[i]) * (w.zu[i] + ad * w.dzu[i]);
-    }
-    for (int r = 0; r < m; ++r) {
-      if (w.has_gl[r]) mu_aff += (w.ssl[r] + ap * w.ds[r]) * (w.vl[r] + ad * w.dvl[r]);
-      if (w.has_gu[r]) mu_aff += (w.ssu[r] - ap * w.ds[r]) * (w.vu[r] + ad * w.dvu[r]);
-    }
-    mu_aff /= ncomp;
-    const double sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
-    // no closer to the boundary than the tolerance asks for: the KKT matrix degenerates as mu -> 0
-    const double target = std::max(sigma * mu, 1e-3 * s_.tol);
-    // ---- corrector: centring plus the second-order term of the predictor
-    for (int i = 0; i < n; ++i) {
-      if (w.has_xl[i]) w.cl[i] += w.dx[i] * w.dzl[i] - target;
-      if (w.has_xu[i]) w.cu[i] += -w.dx[i] * w.dzu[i] - target;
-    }
-    for (int r = 0; r < m; ++r) {
-      if (w.has_gl[r]) w.cvl[r] += w.ds[r] * w.dvl[r] - target;
-      if (w.has_gu[r]) w.cvu[r] += -w.ds[r] * w.dvu[r] - target;
-    }
-    direction(true);
-    // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
-    const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
-    stepLengths(tau, &ap, &ad);
     ap_hist[it % 6] = ap;
+    if (s_.print_level > 0) {
+      // sigma: the centring target (Mehrotra) or the barrier parameter (nonconvex)
+      std::fprintf(stderr, "%4d  pinf %.2e  dinf %.2e  comp %.2e  mu %.2e  sigma %.2e  reg %.1e  ap %.3f  ad %.3f\n", it,
+                   pinf, res.dual_infeasibility, res.complementarity, mu, sigma, reg_p, ap, ad);
+    }
     for (int i = 0; i < n; ++i) {
       w.x[i] += ap * w.dx[i];
       w.sxl[i] += ap * w.dx[i];
@@ -787,12 +932,20 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         w.ssl[r] += ap * w.ds[r];
         w.ssu[r] -= ap * w.ds[r];
       }
-      w.y[r] += ad * w.dy[r];
+      // a nonconvex program's equality multipliers move with the primal step, as IPOPT's
+      w.y[r] += (s_.nonconvex && w.eq[r] ? ap : ad) * w.dy[r];
       w.vl[r] += ad * w.dvl[r];
       w.vu[r] += ad * w.dvu[r];
     }
-    reg_p = std::max(s_.reg_primal, reg_p * 0.1);
-    reg_d = std::max(s_.reg_dual, reg_d * 0.1);
+    if (s_.nonconvex) {
+      // the correction of this iteration is the next one's first guess; each iteration starts without one
+      if (reg_p > s_.reg_primal) reg_p_last = reg_p;
+      reg_p = s_.reg_primal;
+      reg_d = std::max(s_.reg_dual, reg_d * 0.1);
+    } else {
+      reg_p = std::max(s_.reg_primal, reg_p * 0.1);
+      reg_d = std::max(s_.reg_dual, reg_d * 0.1);
+    }
   }
   res.iterations = it;
   if (!prog.objective(w.x.data(), &res.objective)) res.objective = NAN;
@@ -822,5 +975,6 @@ template class StructuredIpm<6, 2>;
 template class StructuredIpm<2, 2>;
 template class StructuredIpm<2, 1>;  // P1: (tau_k, E_k) and the dynamics row per stage
 template class StructuredIpm<14, 10>;  // the MPC horizon: 10 states and 4 inputs, 10 dynamics rows per stage
+template class StructuredIpm<8, 6>;    // the refinement: one node's 8 variables, one step's 6 defects, t_f global
 
 }  // namespace tiltwing

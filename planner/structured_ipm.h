@@ -15,7 +15,10 @@ namespace tiltwing {
 /// k and k+1, and the Hessian couples only variables of the same or neighbouring stages. Rows with
 /// g_l = g_u are equalities and must be affine; a row bounded below only must be concave, above only
 /// convex, on both sides affine; f convex. The callbacks follow IPOPT's TNLP (lower-triangular Hessian of
-/// obj_factor f + sum_r lambda_r g_r), so that one formulation serves both solvers.
+/// obj_factor f + sum_r lambda_r g_r), so that one formulation serves both solvers. With the `nonconvex`
+/// setting the rows and f may be any smooth functions (a local solution is found from the start given).
+/// A few global variables may couple every stage: varStage() = -1, varSlot() their index 0 .. NB-1;
+/// they border the block-tridiagonal KKT matrix and are eliminated by a Schur complement.
 class StageProgram {
  public:
   virtual ~StageProgram() = default;
@@ -56,6 +59,9 @@ struct StructuredIpmSettings {
   int refinement_steps = 2;    // iterative refinement against the unregularised KKT matrix, at most
   double refinement_tol = 1e-10;  // refinement stops once the residual is below this times the right-hand side
   double infeasible_dual = 1e8;  // multipliers beyond this (relative) trigger the infeasibility test
+  int print_level = 0;         // > 0: one line per iteration on stderr
+  bool nonconvex = false;      // a nonconvex program (nonlinear equality rows, indefinite Hessian): wrong
+                               // inertia is corrected on the primal block only, IPOPT's way
 };
 
 /// Primal-dual point, in IPOPT's conventions: bound multipliers z >= 0, row multipliers lambda with

@@ -1,6 +1,7 @@
 // An IPOPT TNLP seen as a StageProgram, so that one formulation is solved by IPOPT or by StructuredIpm.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include <IpTNLP.hpp>
@@ -51,11 +52,109 @@ class TnlpStageProgram : public StageProgram {
   }
   bool stopRequested() override { return cancelRequested(); }
 
- private:
+ protected:
   Ipopt::TNLP& nlp_;
   int stages_;
   std::vector<int> var_stage_, var_slot_, row_stage_;
   Ipopt::Index n_ = 0, m_ = 0, nj_ = 0, nh_ = 0;
+};
+
+/// The same with the TNLP's own scaling (get_scaling_parameters, as IPOPT applies it): the interior point
+/// sees x~ = d_x x, g~ = d_g g and f~ = s_f f, so that its tolerances mean what IPOPT's do.
+class ScaledTnlpStageProgram : public TnlpStageProgram {
+ public:
+  ScaledTnlpStageProgram(Ipopt::TNLP& nlp, int stages, std::vector<int> var_stage, std::vector<int> var_slot,
+                         std::vector<int> row_stage)
+      : TnlpStageProgram(nlp, stages, std::move(var_stage), std::move(var_slot), std::move(row_stage)),
+        dx_(n_, 1.0), dg_(m_, 1.0), x_(n_), lam_(m_) {
+    bool use_x = false, use_g = false;
+    if (!nlp_.get_scaling_parameters(sf_, use_x, n_, dx_.data(), use_g, m_, dg_.data())) sf_ = 1, use_x = use_g = false;
+    if (!use_x) std::fill(dx_.begin(), dx_.end(), 1.0);
+    if (!use_g) std::fill(dg_.begin(), dg_.end(), 1.0);
+  }
+  bool bounds(double* xl, double* xu, double* gl, double* gu) override {
+    if (!TnlpStageProgram::bounds(xl, xu, gl, gu)) return false;
+    for (int i = 0; i < n_; ++i) scaleBound(&xl[i], &xu[i], dx_[i]);
+    for (int r = 0; r < m_; ++r) scaleBound(&gl[r], &gu[r], dg_[r]);
+    return true;
+  }
+  bool startingPoint(double* x) override {
+    if (!TnlpStageProgram::startingPoint(x)) return false;
+    for (int i = 0; i < n_; ++i) x[i] *= dx_[i];
+    return true;
+  }
+  bool objective(const double* x, double* f) override {
+    if (!TnlpStageProgram::objective(unscale(x), f)) return false;
+    *f *= sf_;
+    return true;
+  }
+  bool gradient(const double* x, double* grad) override {
+    if (!TnlpStageProgram::gradient(unscale(x), grad)) return false;
+    for (int i = 0; i < n_; ++i) grad[i] *= sf_ / dx_[i];
+    return true;
+  }
+  bool rows(const double* x, double* g) override {
+    if (!TnlpStageProgram::rows(unscale(x), g)) return false;
+    for (int r = 0; r < m_; ++r) g[r] *= dg_[r];
+    return true;
+  }
+  bool jacobianStructure(int* row, int* col) override {
+    jrow_.resize(nj_);
+    jcol_.resize(nj_);
+    if (!TnlpStageProgram::jacobianStructure(row, col)) return false;
+    std::copy(row, row + nj_, jrow_.begin());
+    std::copy(col, col + nj_, jcol_.begin());
+    return true;
+  }
+  bool jacobianValues(const double* x, double* values) override {
+    if (static_cast<int>(jrow_.size()) != nj_ && !readJacobianStructure()) return false;
+    if (!TnlpStageProgram::jacobianValues(unscale(x), values)) return false;
+    for (int e = 0; e < nj_; ++e) values[e] *= dg_[jrow_[e]] / dx_[jcol_[e]];
+    return true;
+  }
+  bool hessianStructure(int* row, int* col) override {
+    hrow_.resize(nh_);
+    hcol_.resize(nh_);
+    if (!TnlpStageProgram::hessianStructure(row, col)) return false;
+    std::copy(row, row + nh_, hrow_.begin());
+    std::copy(col, col + nh_, hcol_.begin());
+    return true;
+  }
+  bool hessianValues(const double* x, double obj_factor, const double* lambda, double* values) override {
+    if (static_cast<int>(hrow_.size()) != nh_ && !readHessianStructure()) return false;
+    for (int r = 0; r < m_; ++r) lam_[r] = lambda[r] * dg_[r];
+    if (!TnlpStageProgram::hessianValues(unscale(x), obj_factor * sf_, lam_.data(), values)) return false;
+    for (int e = 0; e < nh_; ++e) values[e] /= dx_[hrow_[e]] * dx_[hcol_[e]];
+    return true;
+  }
+  /// The unscaled point and multipliers of a scaled solution (IPOPT's conventions).
+  void unscalePoint(const IpmPoint& scaled, std::vector<double>* x, std::vector<double>* lambda) const {
+    x->resize(n_);
+    lambda->resize(m_);
+    for (int i = 0; i < n_; ++i) (*x)[i] = scaled.x[i] / dx_[i];
+    for (int r = 0; r < m_; ++r) (*lambda)[r] = scaled.lambda[r] * dg_[r] / sf_;
+  }
+
+ private:
+  static void scaleBound(double* lo, double* hi, double d) {
+    if (*lo > -1e19) *lo *= d;
+    if (*hi < 1e19) *hi *= d;
+  }
+  const double* unscale(const double* x) {
+    for (int i = 0; i < n_; ++i) x_[i] = x[i] / dx_[i];
+    return x_.data();
+  }
+  bool readJacobianStructure() {
+    std::vector<int> r(nj_), c(nj_);
+    return jacobianStructure(r.data(), c.data());
+  }
+  bool readHessianStructure() {
+    std::vector<int> r(nh_), c(nh_);
+    return hessianStructure(r.data(), c.data());
+  }
+  double sf_ = 1;
+  std::vector<double> dx_, dg_, x_, lam_;
+  std::vector<int> jrow_, jcol_, hrow_, hcol_;
 };
 
 }  // namespace tiltwing

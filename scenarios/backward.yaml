@@ -71,5 +71,6 @@ refine:                    # the full-dynamics refinement of Algorithm 1's plan 
   alpha_e_margin_deg: 2    # |alpha_e| <= 15 - 2 deg
   gamma_max_deg: 40        # the path itself ends at a 29.5 deg climb
   final_trim: true         # end on the path's slope with the wing at rest
-  max_iter: 1000           # IPOPT iteration limit
+  solver: structured       # the block-tridiagonal interior point (docs/planner.md); ipopt finds the same optimum
+  max_iter: 1000           # iteration limit
   max_cpu_s: 120           # IPOPT CPU-time limit [s]

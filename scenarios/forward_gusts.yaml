@@ -71,8 +71,9 @@ refine:                    # the full-dynamics refinement of Algorithm 1's plan 
   torque_rate_weight: 1.0e-3  # + w * sum (Delta M / M_bar)^2 (regularisation, reported apart)
   thrust_rate_weight: 1.0e-3  # + w * sum (Delta T / T_bar)^2
   final_trim: true         # end on the path's slope with the wing at rest
-  max_iter: 1000           # IPOPT iteration limit
-  tol: 1.0e-8              # IPOPT tolerance
+  solver: structured       # the block-tridiagonal interior point (docs/planner.md); ipopt finds the same optimum
+  max_iter: 1000           # iteration limit
+  tol: 1.0e-8              # tolerance (IPOPT's meaning, on the same scaling)
 
 # ---- simulation: the nominal controller (designed once, on the nominal model, in still air) ----
 controller:

@@ -16,12 +16,15 @@
 
 #include "eval/scenario.h"
 #include "planner/block_tridiagonal.h"
+#include "planner/planner.h"
 #include "planner/planner_steps.h"
+#include "planner/refinement.h"
 #include "planner/speed_profile.h"
 #include "planner/speed_profile_internal.h"
 #include "planner/tube_program.h"
 #include "sim/aircraft_loader.h"
 #include "tests/support/meshed_scenario.h"
+#include "planner/structured_ipm.h"
 
 namespace tiltwing {
 namespace {
@@ -425,6 +428,198 @@ TEST(StructuredIpm, P1InfeasibleIsReportedByBothSolvers) {
   EXPECT_EQ(b.status, SolveStatus::Infeasible) << b.message;
   std::printf("infeasible P1: IPOPT %d iterations (%s), structured %d (%s)\n", a.iterations, a.message.c_str(),
               b.iterations, b.message.c_str());
+}
+
+// A chain x_{k+1} = x_k + h_k t with one global variable t in every row, and a bilinear cost coupling t
+// to each x_k: min sum q_k (x_k - a_k)^2 / 2 + c_k x_k t + q_t (t - b)^2 / 2, optionally t <= t_max.
+class GlobalChainProgram : public StageProgram {
+ public:
+  GlobalChainProgram(int stages, unsigned seed) : K_(stages) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < K_; ++k) {
+      q_.push_back(1.5 + u(rng));
+      a_.push_back(3 * u(rng));
+      c_.push_back(0.1 * u(rng));
+      h_.push_back(0.5 + 0.4 * u(rng));
+    }
+    qt_ = 2 + 0.5 * u(rng);
+    b_ = 2 * u(rng);
+  }
+  int numVars() override { return K_ + 1; }
+  int numRows() override { return K_ - 1; }
+  int numStages() override { return K_; }
+  int varStage(int i) override { return i < K_ ? i : -1; }
+  int varSlot(int) override { return 0; }
+  int rowStage(int r) override { return r; }
+  bool bounds(double* xl, double* xu, double* gl, double* gu) override {
+    for (int i = 0; i <= K_; ++i) xl[i] = -1e20, xu[i] = 1e20;
+    xu[K_] = t_max_;
+    for (int r = 0; r + 1 < K_; ++r) gl[r] = gu[r] = 0;
+    return true;
+  }
+  bool startingPoint(double* x) override {
+    std::fill(x, x + K_ + 1, 0.0);
+    x[K_] = std::min(0.0, t_max_ - 1);
+    return true;
+  }
+  bool objective(const double* x, double* f) override {
+    double v = 0.5 * qt_ * (x[K_] - b_) * (x[K_] - b_);
+    for (int k = 0; k < K_; ++k) v += 0.5 * q_[k] * (x[k] - a_[k]) * (x[k] - a_[k]) + c_[k] * x[k] * x[K_];
+    *f = v;
+    return true;
+  }
+  bool gradient(const double* x, double* g) override {
+    g[K_] = qt_ * (x[K_] - b_);
+    for (int k = 0; k < K_; ++k) {
+      g[k] = q_[k] * (x[k] - a_[k]) + c_[k] * x[K_];
+      g[K_] += c_[k] * x[k];
+    }
+    return true;
+  }
+  bool rows(const double* x, double* g) override {
+    for (int r = 0; r + 1 < K_; ++r) g[r] = x[r + 1] - x[r] - h_[r] * x[K_];
+    return true;
+  }
+  int jacobianNonzeros() override { return 3 * (K_ - 1); }
+  bool jacobianStructure(int* row, int* col) override {
+    for (int r = 0; r + 1 < K_; ++r) {
+      row[3 * r] = row[3 * r + 1] = row[3 * r + 2] = r;
+      col[3 * r] = r, col[3 * r + 1] = r + 1, col[3 * r + 2] = K_;
+    }
+    return true;
+  }
+  bool jacobianValues(const double*, double* v) override {
+    for (int r = 0; r + 1 < K_; ++r) v[3 * r] = -1, v[3 * r + 1] = 1, v[3 * r + 2] = -h_[r];
+    return true;
+  }
+  int hessianNonzeros() override { return 2 * K_ + 1; }
+  bool hessianStructure(int* row, int* col) override {
+    for (int k = 0; k < K_; ++k) {
+      row[2 * k] = col[2 * k] = k;
+      row[2 * k + 1] = K_, col[2 * k + 1] = k;
+    }
+    row[2 * K_] = col[2 * K_] = K_;
+    return true;
+  }
+  bool hessianValues(const double*, double of, const double*, double* v) override {
+    for (int k = 0; k < K_; ++k) v[2 * k] = of * q_[k], v[2 * k + 1] = of * c_[k];
+    v[2 * K_] = of * qt_;
+    return true;
+  }
+
+  /// The optimum by a dense KKT solve, with t fixed at `t_fix` if given.
+  Eigen::VectorXd denseOptimum(const double* t_fix) const {
+    const int n = K_ + 1, m = K_ - 1 + (t_fix ? 1 : 0);
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + m, n + m);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n + m);
+    for (int k = 0; k < K_; ++k) {
+      kkt(k, k) = q_[k];
+      kkt(k, K_) = kkt(K_, k) = c_[k];
+      rhs(k) = q_[k] * a_[k];
+    }
+    kkt(K_, K_) = qt_;
+    rhs(K_) = qt_ * b_;
+    for (int r = 0; r + 1 < K_; ++r) {
+      kkt(n + r, r) = kkt(r, n + r) = -1;
+      kkt(n + r, r + 1) = kkt(r + 1, n + r) = 1;
+      kkt(n + r, K_) = kkt(K_, n + r) = -h_[r];
+    }
+    if (t_fix) {
+      kkt(n + m - 1, K_) = kkt(K_, n + m - 1) = 1;
+      rhs(n + m - 1) = *t_fix;
+    }
+    return kkt.fullPivLu().solve(rhs).head(n);
+  }
+  void setTMax(double t) { t_max_ = t; }
+
+ private:
+  int K_;
+  std::vector<double> q_, a_, c_, h_;
+  double qt_ = 2, b_ = 0, t_max_ = 1e20;
+};
+
+// A global variable borders the block-tridiagonal KKT matrix: the optimum against a dense KKT solve, with
+// the global free and with its bound active
+TEST(StructuredIpm, GlobalVariableMatchesADenseSolve) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(seed);
+    GlobalChainProgram prog(30 + 7 * seed, seed);
+    const Eigen::VectorXd free = prog.denseOptimum(nullptr);
+    StructuredIpm<2, 1> ipm;
+    std::string err;
+    ASSERT_TRUE(ipm.setup(prog, &err)) << err;
+    IpmPoint pt;
+    StructuredIpmResult r = ipm.solve(prog, &pt, false);
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    for (int i = 0; i < free.size(); ++i) EXPECT_NEAR(pt.x[i], free(i), 1e-7) << i;
+    // the bound on t active half a unit below the free optimum
+    const double t_max = free(free.size() - 1) - 0.5;
+    prog.setTMax(t_max);
+    const Eigen::VectorXd bound = prog.denseOptimum(&t_max);
+    StructuredIpm<2, 1> ipm2;
+    ASSERT_TRUE(ipm2.setup(prog, &err)) << err;
+    r = ipm2.solve(prog, &pt, false);
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    for (int i = 0; i < bound.size(); ++i) EXPECT_NEAR(pt.x[i], bound(i), 1e-7) << i;
+    EXPECT_GT(pt.z_upper.back(), 1e-3);  // the bound holds the optimum: its multiplier is positive
+  }
+}
+
+// The refinement's nonconvex collocation program by the structured interior point (nonconvex mode, t_f
+// global) against IPOPT, from the same start, on the shipped refined scenarios at a coarse mesh
+TEST(StructuredIpm, RefinementMatchesIpoptOnTheRefinedScenarios) {
+  for (const char* name : {"forward.yaml", "backward.yaml"}) {
+    SCOPED_TRACE(name);
+    const Scenario sc = loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name);
+    const AircraftParams p = loadAircraftParams(sc.aircraft);
+    const Path path(sc.path);
+    PlannerSettings s = sc.planner;
+    s.mesh.steps = 200;
+    s.mesh.step_m = 0;
+    ASSERT_TRUE(s.refine.enabled);
+    s.refine.enabled = false;  // Algorithm 1's plan: the start of both
+    const PlanResult a1 = planTransition(p, path, sc.boundary, s);
+    ASSERT_TRUE(usable(a1.status)) << a1.diagnosis;
+    RefineLimits lim;
+    lim.alpha_e_max = s.tube.alpha_e_max;
+    lim.v_min = s.p1.v_min;
+    lim.time_weight = s.p1.time_weight;
+    RefineSettings ra = s.refine, rb = s.refine;
+    ra.enabled = rb.enabled = true;
+    ra.structured = false;
+    ra.tol = 1e-10;
+    rb.structured = true;
+    rb.tol = 1e-10;
+    const RefineResult a = refineTrajectory(p, path, sc.boundary, lim, ra, a1.plan);
+    const RefineResult b = refineTrajectory(p, path, sc.boundary, lim, rb, a1.plan);
+    ASSERT_EQ(a.status, SolveStatus::Solved) << a.diagnosis;
+    ASSERT_EQ(b.status, SolveStatus::Solved) << b.diagnosis;
+    EXPECT_NEAR(b.cost, a.cost, 1e-7 * a.cost);
+    EXPECT_NEAR(b.duration, a.duration, 1e-6 * a.duration);
+    ASSERT_EQ(a.plan.size(), b.plan.size());
+    double dv = 0, dg = 0, di = 0, dalt = 0, dT = 0, dM = 0;
+    for (size_t k = 0; k < a.plan.size(); ++k) {
+      dv = std::max(dv, std::fabs(a.plan.v[k] - b.plan.v[k]));
+      dg = std::max(dg, std::fabs(a.plan.gamma[k] - b.plan.gamma[k]));
+      di = std::max(di, std::fabs(a.plan.iw[k] - b.plan.iw[k]));
+      dalt = std::max(dalt, std::fabs(a.plan.alt[k] - b.plan.alt[k]));
+      dT = std::max(dT, std::fabs(a.plan.thrust[k] - b.plan.thrust[k]));
+      dM = std::max(dM, std::fabs(a.plan.torque[k] - b.plan.torque[k]));
+    }
+    std::printf("%s: IPOPT %d its, structured %d its; cost %.10f vs %.10f; max diff V %.2e m/s, gamma %.2e deg, "
+                "i_w %.2e deg, alt %.2e m, T %.2e N, M %.2e N m\n",
+                name, a.iterations, b.iterations, a.cost, b.cost, dv, dg / kDeg, di / kDeg, dalt, dT, dM);
+    EXPECT_LT(dv, 1e-4);
+    EXPECT_LT(dg, 1e-4 * kDeg);
+    EXPECT_LT(di, 1e-4 * kDeg);
+    EXPECT_LT(dalt, 1e-4);
+    EXPECT_LT(dT, 1e-5 * p.thrust_max);
+    EXPECT_LT(dM, 1e-3);
+    EXPECT_LT(b.residuals.accel_rms_g, 1e-6);
+    EXPECT_LT(b.residuals.normal_rms_g, 1e-6);
+    EXPECT_LT(b.residuals.torque_rms, 1e-6);
+  }
 }
 
 }  // namespace
