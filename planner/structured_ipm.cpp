@@ -627,7 +627,10 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         weak_certificate = c0 < -1e-9 && amax <= 1e-1 * -c0;
         if (c0 < -1e-9 && amax <= 1e-3 * -c0) {
           res.status = SolveStatus::Infeasible;
-          res.message = "the multipliers diverge and certify that the rows cannot be satisfied";
+          // of a nonconvex program's linearisation only: no feasible point near this one, not a proof
+          res.message = s_.nonconvex ? "the multipliers diverge: the rows linearised here cannot be satisfied (a local "
+                                       "certificate: the program is nonconvex)"
+                                     : "the multipliers diverge and certify that the rows cannot be satisfied";
           break;
         }
       }

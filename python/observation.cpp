@@ -8,15 +8,8 @@ namespace py = pybind11;
 
 Observation observe(double t, const mjData* d, const AircraftIndices& ix) {
   Observation o;
+  static_cast<MeasuredState&>(o) = measuredState(d, ix);
   o.t = t;
-  o.x = d->qpos[ix.qpos_x];
-  o.alt = d->qpos[ix.qpos_z];
-  o.theta = d->qpos[ix.qpos_pitch];
-  o.iw = d->qpos[ix.qpos_tilt];
-  o.vx = d->qvel[ix.dof_x];
-  o.vz = d->qvel[ix.dof_z];
-  o.theta_rate = d->qvel[ix.dof_pitch];
-  o.iw_rate = d->qvel[ix.dof_tilt];
   return o;
 }
 

@@ -10,13 +10,9 @@
 
 namespace tiltwing::python {
 
-/// The aircraft's state at one tick (SI, angles in radians, x forward, altitude up).
-struct Observation {
+/// The aircraft's state at one tick, with its time.
+struct Observation : MeasuredState {
   double t = 0;                          // time [s]
-  double x = 0, alt = 0;                 // position [m]
-  double vx = 0, vz = 0;                 // velocity over the ground [m/s]
-  double theta = 0, iw = 0;              // pitch and tiltwing angles [rad]
-  double theta_rate = 0, iw_rate = 0;    // their rates [rad/s]
 };
 
 /// The state in d (qpos, qvel) at time t.

@@ -17,6 +17,28 @@ struct AircraftIndices {
   int dof_x = -1, dof_z = -1, dof_pitch = -1, dof_tilt = -1;      // dof (qvel) addresses
 };
 
+/// The measured state a controller sees (SI, angles in radians, x forward, altitude up), never the wind.
+struct MeasuredState {
+  double x = 0, alt = 0;                 // position [m]
+  double vx = 0, vz = 0;                 // velocity over the ground [m/s]
+  double theta = 0, iw = 0;              // pitch and tiltwing angles [rad]
+  double theta_rate = 0, iw_rate = 0;    // their rates [rad/s]
+};
+
+/// The state in d (qpos, qvel), read through the indices: the one place that maps joints to state.
+inline MeasuredState measuredState(const mjData* d, const AircraftIndices& ix) {
+  MeasuredState s;
+  s.x = d->qpos[ix.qpos_x];
+  s.alt = d->qpos[ix.qpos_z];
+  s.theta = d->qpos[ix.qpos_pitch];
+  s.iw = d->qpos[ix.qpos_tilt];
+  s.vx = d->qvel[ix.dof_x];
+  s.vz = d->qvel[ix.dof_z];
+  s.theta_rate = d->qvel[ix.dof_pitch];
+  s.iw_rate = d->qvel[ix.dof_tilt];
+  return s;
+}
+
 /// Looks the elements up; throws ModelError naming `source` and the missing element.
 AircraftIndices findAircraftIndices(const mjModel* m, const std::string& source);
 

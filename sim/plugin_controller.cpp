@@ -57,15 +57,16 @@ class PluginFlight : public ControllerFlight {
   ControlInputs compute(double t, const mjData* d) override {
     const ReferenceSample r = ref_.at(t);
     tiltwing_controller_input in{};
+    const MeasuredState s = measuredState(d, ix_);
     in.t = t;
-    in.x = d->qpos[ix_.qpos_x];
-    in.alt = d->qpos[ix_.qpos_z];
-    in.theta = d->qpos[ix_.qpos_pitch];
-    in.iw = d->qpos[ix_.qpos_tilt];
-    in.vx = d->qvel[ix_.dof_x];
-    in.vz = d->qvel[ix_.dof_z];
-    in.theta_rate = d->qvel[ix_.dof_pitch];
-    in.iw_rate = d->qvel[ix_.dof_tilt];
+    in.x = s.x;
+    in.alt = s.alt;
+    in.theta = s.theta;
+    in.iw = s.iw;
+    in.vx = s.vx;
+    in.vz = s.vz;
+    in.theta_rate = s.theta_rate;
+    in.iw_rate = s.iw_rate;
     in.ref = {r.x, r.alt, r.vx, r.vz, r.v, r.gamma, r.iw, r.iw_rate, r.thrust, r.torque};
     tiltwing_controller_output out{NAN, NAN};
     const int status = api_.step(h_, &in, &out);
