@@ -60,6 +60,15 @@ TEST(Scenario, P1SolverAcceptsStructuredAndListsTheValues) {
     EXPECT_NE(e.find(v), std::string::npos) << v << " missing from: " << e;
 }
 
+TEST(Scenario, RefineSolverAcceptsIpoptAndStructuredOnly) {
+  EXPECT_FALSE(parseScenario(base("", ""), kDir + "inline.yaml").planner.refine.structured);
+  const Scenario sc = parseScenario(base("", "refine:\n  solver: structured\n"), kDir + "inline.yaml");
+  EXPECT_TRUE(sc.planner.refine.structured);
+  const std::string e = errorOf(base("", "refine:\n  solver: mumps\n"));
+  EXPECT_NE(e.find("refine.solver"), std::string::npos) << e;
+  EXPECT_NE(e.find("structured"), std::string::npos) << e;
+}
+
 TEST(Scenario, MpcSettingsParseForAnyControllerType) {
   const std::string mpc =
       "controller:\n  type: mpc\n  mpc:\n    horizon_s: 2\n    update_hz: 10\n    thrust_rate_Nps: 3000\n"
