@@ -106,9 +106,11 @@ class MpcController : public Controller {
       e[4 + i] = d->qvel[i] - xr[4 + i];
     }
   }
-  ControlInputs tvlqr(double t, size_t k, const double e[kTrackStates]) const {
+  // tvlqr's law on the error e, about the plan's inputs plus `offset` (the prestabilised correction;
+  // zero for the fallback, where adding it is exact)
+  ControlInputs tvlqr(double t, size_t k, const double e[kTrackStates], const double offset[2] = kNoOffset) const {
     const ReferenceSample r = ref_.at(t);
-    double u[2] = {r.thrust, r.torque};
+    double u[2] = {r.thrust + offset[0], r.torque + offset[1]};
     for (int row = 0; row < 2; ++row) {  // summed as tvlqr_controller.cpp does: the same bits
       double acc = 0;
       for (int i = 0; i < kTrackStates; ++i) acc += gains_[k](row, i) * e[i];
@@ -117,6 +119,7 @@ class MpcController : public Controller {
     return {u[0], u[1]};
   }
   double alphaE(const double x[kTrackStates], double thrust) const;
+  static constexpr double kNoOffset[2] = {0, 0};
 
   double t0_ = 0;
   AircraftParams params_;
@@ -402,16 +405,14 @@ ControlInputs MpcFlight::compute(double t, const mjData* d) {
     }
     return u;
   }
+  if (c.s_.mpc.prestabilised) {
+    // tvlqr's law at every tick, the fallback's own call so that the two cannot drift apart, about
+    // the plan's inputs plus the held correction
+    return c.tvlqr(t, k, e, du_);
+  }
   const ReferenceSample r = c.ref_.at(t);
   double u[2] = {r.thrust + du_[0], r.torque + du_[1]};
-  if (c.s_.mpc.prestabilised) {
-    // tvlqr's feedback at every tick, summed as tvlqr_controller.cpp does, plus the held correction
-    for (int row = 0; row < 2; ++row) {
-      double acc = 0;
-      for (int i = 0; i < kTrackStates; ++i) acc += c.gains_[k](row, i) * e[i];
-      u[row] -= acc;
-    }
-  } else if (c.s_.mpc.ancillary_feedback) {
+  if (c.s_.mpc.ancillary_feedback) {
     // between updates: tvlqr's gain on the error from the horizon's own prediction, which the held
     // correction flies; zero at the update tick itself
     if (k % static_cast<size_t>(c.every_) == 0) {

@@ -136,14 +136,31 @@ LqHorizonSettings referenceSettings() {
   return s;
 }
 
+// the set-up every test shares: a problem drawn by randomProblem, a horizon filled with it, and the
+// structured solver set up on that horizon. The solver keeps a pointer to the horizon and reads its
+// data at every solve (the warm-start test changes them in place), so a Case is built where it is used
+// and never copied or moved.
+struct Case {
+  Problem pr;
+  Horizon h{Problem().n};
+  Structured s;
+};
+
+::testing::AssertionResult setUp(std::mt19937& rng, double umax, double row_room, Case* c,
+                                 const StructuredIpmSettings& settings = recedingHorizonIpmSettings()) {
+  c->pr = randomProblem(rng, umax, row_room);
+  fill(c->pr, &c->h);
+  std::string error;
+  if (!c->s.setup(c->h, settings, &error)) return ::testing::AssertionFailure() << "setup: " << error;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(StructuredHorizon, InactiveLimitsReproduceFiniteHorizonLqr) {
   std::mt19937 rng(7);
-  const Problem pr = randomProblem(rng, 1e4, 1e4);  // limits far from the LQR inputs
-  Horizon h(pr.n);
-  fill(pr, &h);
-  Structured s;
-  std::string error;
-  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
+  Case c;
+  ASSERT_TRUE(setUp(rng, 1e4, 1e4, &c));  // limits far from the LQR inputs
+  const Problem& pr = c.pr;
+  Structured& s = c.s;
   const StructuredHorizonResult res = s.solve(false, 0, 100);
   ASSERT_EQ(res.status, SolveStatus::Solved) << res.message;
   const std::vector<VecU> ref = lqrInputs(pr);
@@ -157,18 +174,18 @@ TEST(StructuredHorizon, AgreesWithTheRiccatiIpmWhereTheLimitsBind) {
   std::mt19937 rng(11);
   int binding = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    const Problem pr = randomProblem(rng, 0.5, 0.4);
-    Horizon h(pr.n);
-    fill(pr, &h);
-    const LqHorizonResult ref = h.solve(referenceSettings(), false);
-    ASSERT_TRUE(usable(ref.status)) << "trial " << trial << ": status " << static_cast<int>(ref.status);
-    Structured s;
-    std::string error;
     // tighter than the MPC's 1e-9: the comparison is of the optima, which some draws leave
     // ill-conditioned enough that 1e-9 moves an input by 2e-6
     StructuredIpmSettings tight = recedingHorizonIpmSettings();
     tight.tol = 1e-12;
-    ASSERT_TRUE(s.setup(h, tight, &error)) << error;
+    Case c;
+    ASSERT_TRUE(setUp(rng, 0.5, 0.4, &c, tight)) << "trial " << trial;
+    const Problem& pr = c.pr;
+    Horizon& h = c.h;
+    Structured& s = c.s;
+    // the reference solve leaves the horizon's data as they are: the structured solver reads the same
+    const LqHorizonResult ref = h.solve(referenceSettings(), false);
+    ASSERT_TRUE(usable(ref.status)) << "trial " << trial << ": status " << static_cast<int>(ref.status);
     const StructuredHorizonResult res = s.solve(false, 0, 200);
     ASSERT_EQ(res.status, SolveStatus::Solved) << "trial " << trial << ": " << res.message;
     bool bound = false;
@@ -186,12 +203,11 @@ TEST(StructuredHorizon, AgreesWithTheRiccatiIpmWhereTheLimitsBind) {
 
 TEST(StructuredHorizon, WarmStartFromTheShiftedSolutionConverges) {
   std::mt19937 rng(3);
-  const Problem pr = randomProblem(rng, 0.5, 0.4);
-  Horizon h(pr.n);
-  fill(pr, &h);
-  Structured s;
-  std::string error;
-  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
+  Case c;
+  ASSERT_TRUE(setUp(rng, 0.5, 0.4, &c));
+  const Problem& pr = c.pr;
+  Horizon& h = c.h;
+  Structured& s = c.s;
   const StructuredHorizonResult cold = s.solve(false, 0, 200);
   ASSERT_EQ(cold.status, SolveStatus::Solved);
   // the plant moves one step under the first input; the next update starts from there
@@ -208,12 +224,9 @@ TEST(StructuredHorizon, WarmStartFromTheShiftedSolutionConverges) {
 
 TEST(StructuredHorizon, IterationLimitAndTimeBudgetAreStatuses) {
   std::mt19937 rng(5);
-  const Problem pr = randomProblem(rng, 0.5, 0.4);
-  Horizon h(pr.n);
-  fill(pr, &h);
-  Structured s;
-  std::string error;
-  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
+  Case c;
+  ASSERT_TRUE(setUp(rng, 0.5, 0.4, &c));
+  Structured& s = c.s;
   EXPECT_EQ(s.solve(false, 0, 2).status, SolveStatus::IterationLimit);
   const StructuredHorizonResult late = s.solve(false, 1e-9, 200);  // over budget before the first step
   EXPECT_EQ(late.status, SolveStatus::IterationLimit);
@@ -225,12 +238,11 @@ TEST(StructuredHorizon, ALimitThatVanishesSetsTheSolverUpAgain) {
   // an actuator without a range gives an infinite bound: the row stops being a row, the KKT layout
   // changes, and the solve must still be right (the Riccati IPM treats the bound as very far)
   std::mt19937 rng(13);
-  const Problem pr = randomProblem(rng, 0.5, 0.4);
-  Horizon h(pr.n);
-  fill(pr, &h);
-  Structured s;
-  std::string error;
-  ASSERT_TRUE(s.setup(h, recedingHorizonIpmSettings(), &error)) << error;
+  Case c;
+  ASSERT_TRUE(setUp(rng, 0.5, 0.4, &c));
+  const Problem& pr = c.pr;
+  Horizon& h = c.h;
+  Structured& s = c.s;
   ASSERT_EQ(s.solve(false, 0, 200).status, SolveStatus::Solved);
   for (int k = 0; k < pr.n; ++k) h.stage(k).e(0) = INFINITY;
   const StructuredHorizonResult r = s.solve(true, 0, 200);
