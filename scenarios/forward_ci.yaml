@@ -61,7 +61,8 @@ planner:
 refine:                    # the full-dynamics refinement of Algorithm 1's plan (beyond the paper)
   enabled: true
   path_band_m: 5           # |alt - alt_path(x)| <= 5 m at every node
-  path_weight: 1.0e-3      # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]
+  path_weight: 0           # + w * integral (alt - alt_path)^2 dt in the cost [1/(m^2 s)]; 0: the band alone
+                           # holds the altitude: gusts fail fewer flights than at 1e-3 (docs/evaluation.md)
   input_margin: 0.1        # T <= 0.9 T_bar and |M| <= 0.9 M_bar: authority left for the feedback
   alpha_e_margin_deg: 4    # |alpha_e| <= 15 - 4 deg: an updraft raises alpha_e by ~2 deg per m/s in the pinch;
                            # this margin decides how often gusts stall the wing (docs/evaluation.md)
