@@ -567,7 +567,9 @@ TEST(StructuredIpm, GlobalVariableMatchesADenseSolve) {
 }
 
 // The refinement's nonconvex collocation program by the structured interior point (nonconvex mode, t_f
-// global) against IPOPT, from the same start, on the shipped refined scenarios at a coarse mesh
+// global) against IPOPT, from the same start, on the shipped refined scenarios at a coarse mesh; both at
+// tol 1e-12 (at 1e-10 gamma differed by 1.0e-4 deg where it leaves its bound at 1.4 m/s: accuracy, not
+// another optimum)
 TEST(StructuredIpm, RefinementMatchesIpoptOnTheRefinedScenarios) {
   for (const char* name : {"forward.yaml", "backward.yaml"}) {
     SCOPED_TRACE(name);
@@ -588,9 +590,9 @@ TEST(StructuredIpm, RefinementMatchesIpoptOnTheRefinedScenarios) {
     RefineSettings ra = s.refine, rb = s.refine;
     ra.enabled = rb.enabled = true;
     ra.structured = false;
-    ra.tol = 1e-10;
+    ra.tol = 1e-12;
     rb.structured = true;
-    rb.tol = 1e-10;
+    rb.tol = 1e-12;
     const RefineResult a = refineTrajectory(p, path, sc.boundary, lim, ra, a1.plan);
     const RefineResult b = refineTrajectory(p, path, sc.boundary, lim, rb, a1.plan);
     ASSERT_EQ(a.status, SolveStatus::Solved) << a.diagnosis;
