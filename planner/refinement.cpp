@@ -74,10 +74,9 @@ StageOutcome solveStageStructured(CollocationNlp* nlp, const RefineSettings& s) 
     vs[i] = i == nlp->tfIndex() ? -1 : i / kV;
     vl[i] = i == nlp->tfIndex() ? 0 : i % kV;
   }
-  for (int r = 0; r < m; ++r) {
-    const int node_rows = CollocationNlp::kDefects * steps;
-    rs[r] = r < node_rows ? r / CollocationNlp::kDefects : (r - node_rows) / CollocationNlp::kNodeRows;
-  }
+  const int defect_rows = CollocationNlp::kDefects * steps;  // the node rows follow them
+  for (int r = 0; r < m; ++r)
+    rs[r] = r < defect_rows ? r / CollocationNlp::kDefects : (r - defect_rows) / CollocationNlp::kNodeRows;
   // the time limit as IPOPT's, on the wall clock: a failing solve ends, never hangs
   struct TimedProgram : ScaledTnlpStageProgram {
     using ScaledTnlpStageProgram::ScaledTnlpStageProgram;
@@ -89,7 +88,9 @@ StageOutcome solveStageStructured(CollocationNlp* nlp, const RefineSettings& s) 
   is.nonconvex = true;
   is.max_iter = s.max_iter;
   is.tol = s.tol;
-  is.feas_tol = 1e-9;
+  // on the scaled rows: the smallest row scale is 1/100 (the x defect), so 1e-10 here is IPOPT's
+  // constr_viol_tol of 1e-8 on the unscaled rows
+  is.feas_tol = 1e-10;
   is.print_level = s.print_level;
   StructuredIpm<kV, CollocationNlp::kDefects> ipm(is);
   std::string error;
@@ -279,7 +280,7 @@ RefineResult refineTrajectory(const AircraftParams& p, const Path& path, const B
     throw;
   } catch (const std::exception& e) {
     out.status = SolveStatus::NumericalError;
-    out.message = std::string("IPOPT: exception: ") + e.what();
+    out.message = std::string(s.structured ? "structured interior point" : "IPOPT") + ": exception: " + e.what();
   }
   res.iterations += out.iterations;
   res.stages = 1;

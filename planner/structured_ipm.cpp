@@ -115,8 +115,9 @@ struct StructuredIpm<NX, NE>::Work {
         schur(g, h) = schur(h, g) = corner(g, h) - d;
       }
     }
+    if (!schur.allFinite()) return false;
     schur_llt.compute(schur);
-    return schur_llt.info() == Eigen::Success && std::isfinite(schur(0, 0));
+    return schur_llt.info() == Eigen::Success;
   }
   // solves in place; x has stages + 1 blocks, the last holding the globals
   void solve(Vec* x) {
@@ -300,6 +301,7 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.border.assign(w.ng, typename Work::Kkt::Vecs(K, Work::Vec::Zero()));
   w.bsol.assign(w.ng, typename Work::Kkt::Vecs(K, Work::Vec::Zero()));
   w.schur.setZero(w.ng, w.ng);
+  w.schur_llt = Eigen::LLT<Eigen::MatrixXd>(w.ng);  // sized here: the solve allocates nothing
   w.gtmp.setZero(w.ng);
   // the KKT targets of every entry
   using Target = typename Work::Target;
@@ -713,17 +715,17 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         reg_d = std::max(reg_d * 100, 1e-8);
       } else if (!factored) {
         // a nonconvex program: wrong inertia is negative curvature of the Lagrangian. Convexify the primal
-        // block only, as IPOPT does: start at a third of the last correction (1e-4 without one), then x8
-        // (x100 the first time); the dual block only when the primal correction is exhausted
+        // block, as IPOPT does: start at a third of the last correction (1e-4 without one), but always above
+        // the trial that failed, then x8 (x100 the first time). The block LDL^T asks each stage's primal
+        // pivots to be positive, a little stricter than IPOPT's inertia count, so it may regularise more.
+        // From the fourth failure on the dual block grows too (rank-deficient rows, IPOPT's delta_c)
         if (reg_p <= s_.reg_primal) {
-          reg_p = reg_p_last > 0 ? std::max(s_.reg_primal, reg_p_last / 3) : 1e-4;
+          reg_p = reg_p_last > 0 ? std::max(100 * s_.reg_primal, reg_p_last / 3) : 1e-4;
         } else {
           reg_p *= reg_p_last > 0 ? 8 : 100;
         }
-        if (reg_p > 1e20) {
-          reg_p = s_.reg_primal;
-          reg_d = std::max(reg_d * 100, 1e-8);
-        }
+        if (attempt >= 3) reg_d = std::max(reg_d * 100, 1e-8);
+        if (reg_p > 1e20) reg_p = 1e20;
       }
     }
     if (!factored) {
@@ -888,7 +890,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
       }
       direction(false);
-        stepLengths(1.0, &ap, &ad);
+      stepLengths(1.0, &ap, &ad);
       double mu_aff = 0;
       for (int i = 0; i < n; ++i) {
         if (w.has_xl[i]) mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);

@@ -16,7 +16,9 @@ namespace tiltwing {
 /// g_l = g_u are equalities and must be affine; a row bounded below only must be concave, above only
 /// convex, on both sides affine; f convex. The callbacks follow IPOPT's TNLP (lower-triangular Hessian of
 /// obj_factor f + sum_r lambda_r g_r), so that one formulation serves both solvers. With the `nonconvex`
-/// setting the rows and f may be any smooth functions (a local solution is found from the start given).
+/// setting the rows and f may be any smooth functions; then there is no line search (the step is cut only
+/// by the fraction to the boundary), so it needs a start from which the Newton steps make progress, as the
+/// refinement's start from Algorithm 1's plan does; otherwise it ends at the iteration limit, never solved.
 /// A few global variables may couple every stage: varStage() = -1, varSlot() their index 0 .. NB-1;
 /// they border the block-tridiagonal KKT matrix and are eliminated by a Schur complement.
 class StageProgram {
@@ -60,8 +62,8 @@ struct StructuredIpmSettings {
   double refinement_tol = 1e-10;  // refinement stops once the residual is below this times the right-hand side
   double infeasible_dual = 1e8;  // multipliers beyond this (relative) trigger the infeasibility test
   int print_level = 0;         // > 0: one line per iteration on stderr
-  bool nonconvex = false;      // a nonconvex program (nonlinear equality rows, indefinite Hessian): wrong
-                               // inertia is corrected on the primal block only, IPOPT's way
+  bool nonconvex = false;      // a nonconvex program (nonlinear equality rows, indefinite Hessian): IPOPT's
+                               // inertia correction and monotone barrier, without its filter line search
 };
 
 /// Primal-dual point, in IPOPT's conventions: bound multipliers z >= 0, row multipliers lambda with
@@ -90,10 +92,11 @@ struct StructuredIpmTiming {
   int solves = 0;              // block-tridiagonal solves (directions and refinement steps)
 };
 
-/// Mehrotra predictor-corrector for StageProgram with up to NX variables and NE equality rows per stage.
-/// Inequality rows and bounds are condensed into the primal block, so the KKT matrix has blocks of
-/// NX + NE per stage, factorised by BlockTridiagonalLdlt. setup() sizes every buffer once; solve()
-/// allocates nothing while it iterates.
+/// Mehrotra predictor-corrector (the `nonconvex` setting: a monotone barrier) for StageProgram with up to
+/// NX variables and NE equality rows per stage. Inequality rows and bounds are condensed into the primal
+/// block, so the KKT matrix has blocks of NX + NE per stage, factorised by BlockTridiagonalLdlt and
+/// bordered by the global variables. setup() sizes every buffer once; solve() allocates nothing while it
+/// iterates.
 template <int NX, int NE>
 class StructuredIpm {
  public:

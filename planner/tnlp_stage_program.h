@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include <IpTNLP.hpp>
@@ -18,8 +19,7 @@ class TnlpStageProgram : public StageProgram {
                    std::vector<int> row_stage)
       : nlp_(nlp), stages_(stages), var_stage_(std::move(var_stage)), var_slot_(std::move(var_slot)),
         row_stage_(std::move(row_stage)) {
-    Ipopt::TNLP::IndexStyleEnum style;
-    nlp_.get_nlp_info(n_, m_, nj_, nh_, style);
+    nlp_.get_nlp_info(n_, m_, nj_, nh_, style_);
   }
   int numVars() override { return n_; }
   int numRows() override { return m_; }
@@ -57,6 +57,7 @@ class TnlpStageProgram : public StageProgram {
   int stages_;
   std::vector<int> var_stage_, var_slot_, row_stage_;
   Ipopt::Index n_ = 0, m_ = 0, nj_ = 0, nh_ = 0;
+  Ipopt::TNLP::IndexStyleEnum style_ = Ipopt::TNLP::C_STYLE;
 };
 
 /// The same with the TNLP's own scaling (get_scaling_parameters, as IPOPT applies it): the interior point
@@ -67,6 +68,8 @@ class ScaledTnlpStageProgram : public TnlpStageProgram {
                          std::vector<int> row_stage)
       : TnlpStageProgram(nlp, stages, std::move(var_stage), std::move(var_slot), std::move(row_stage)),
         dx_(n_, 1.0), dg_(m_, 1.0), x_(n_), lam_(m_) {
+    // the scaled callbacks index the scaling with the TNLP's own row and column numbers
+    if (style_ != Ipopt::TNLP::C_STYLE) throw std::logic_error("ScaledTnlpStageProgram needs a C_STYLE TNLP");
     bool use_x = false, use_g = false;
     if (!nlp_.get_scaling_parameters(sf_, use_x, n_, dx_.data(), use_g, m_, dg_.data())) sf_ = 1, use_x = use_g = false;
     if (!use_x) std::fill(dx_.begin(), dx_.end(), 1.0);
@@ -99,11 +102,9 @@ class ScaledTnlpStageProgram : public TnlpStageProgram {
     return true;
   }
   bool jacobianStructure(int* row, int* col) override {
-    jrow_.resize(nj_);
-    jcol_.resize(nj_);
     if (!TnlpStageProgram::jacobianStructure(row, col)) return false;
-    std::copy(row, row + nj_, jrow_.begin());
-    std::copy(col, col + nj_, jcol_.begin());
+    jrow_.assign(row, row + nj_);
+    jcol_.assign(col, col + nj_);
     return true;
   }
   bool jacobianValues(const double* x, double* values) override {
@@ -113,11 +114,9 @@ class ScaledTnlpStageProgram : public TnlpStageProgram {
     return true;
   }
   bool hessianStructure(int* row, int* col) override {
-    hrow_.resize(nh_);
-    hcol_.resize(nh_);
     if (!TnlpStageProgram::hessianStructure(row, col)) return false;
-    std::copy(row, row + nh_, hrow_.begin());
-    std::copy(col, col + nh_, hcol_.begin());
+    hrow_.assign(row, row + nh_);
+    hcol_.assign(col, col + nh_);
     return true;
   }
   bool hessianValues(const double* x, double obj_factor, const double* lambda, double* values) override {
@@ -127,7 +126,7 @@ class ScaledTnlpStageProgram : public TnlpStageProgram {
     for (int e = 0; e < nh_; ++e) values[e] /= dx_[hrow_[e]] * dx_[hcol_[e]];
     return true;
   }
-  /// The unscaled point and multipliers of a scaled solution (IPOPT's conventions).
+  /// The unscaled point and row multipliers of a scaled solution (IPOPT's conventions); not the bounds'.
   void unscalePoint(const IpmPoint& scaled, std::vector<double>* x, std::vector<double>* lambda) const {
     x->resize(n_);
     lambda->resize(m_);
@@ -136,9 +135,10 @@ class ScaledTnlpStageProgram : public TnlpStageProgram {
   }
 
  private:
+  // a finite bound stays finite once scaled, and none becomes finite
   static void scaleBound(double* lo, double* hi, double d) {
-    if (*lo > -1e19) *lo *= d;
-    if (*hi < 1e19) *hi *= d;
+    *lo = *lo > -1e19 ? std::max(*lo * d, -9e18) : -1e20;
+    *hi = *hi < 1e19 ? std::min(*hi * d, 9e18) : 1e20;
   }
   const double* unscale(const double* x) {
     for (int i = 0; i < n_; ++i) x_[i] = x[i] / dx_[i];

@@ -540,7 +540,7 @@ class GlobalChainProgram : public StageProgram {
 };
 
 // A global variable borders the block-tridiagonal KKT matrix: the optimum against a dense KKT solve, with
-// the global free and with its bound active
+// the global free (by both modes) and with its bound active
 TEST(StructuredIpm, GlobalVariableMatchesADenseSolve) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE(seed);
@@ -553,6 +553,15 @@ TEST(StructuredIpm, GlobalVariableMatchesADenseSolve) {
     StructuredIpmResult r = ipm.solve(prog, &pt, false);
     ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
     for (int i = 0; i < free.size(); ++i) EXPECT_NEAR(pt.x[i], free(i), 1e-7) << i;
+    // the nonconvex mode (monotone barrier, inertia correction) finds the same optimum of this convex program
+    StructuredIpmSettings nc;
+    nc.nonconvex = true;
+    StructuredIpm<2, 1> ipm_nc(nc);
+    ASSERT_TRUE(ipm_nc.setup(prog, &err)) << err;
+    IpmPoint pt_nc;
+    r = ipm_nc.solve(prog, &pt_nc, false);
+    ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+    for (int i = 0; i < free.size(); ++i) EXPECT_NEAR(pt_nc.x[i], free(i), 1e-7) << i;
     // the bound on t active half a unit below the free optimum
     const double t_max = free(free.size() - 1) - 0.5;
     prog.setTMax(t_max);
