@@ -575,6 +575,154 @@ TEST(StructuredIpm, GlobalVariableMatchesADenseSolve) {
   }
 }
 
+// A dense convex QP handed over as a stage program: min z^T H z / 2 - h^T z s.t. A z = 0 (row r in stage r)
+// and g^T z <= cap (in the last stage); z = (x_0 .. x_{K-1}, t, u) with two globals t and u that appear
+// in every row, in the cost's border and corner, and in the inequality row.
+class DenseStageQp : public StageProgram {
+ public:
+  DenseStageQp(int stages, unsigned seed) : K_(stages), n_(stages + 2) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    H_ = Eigen::MatrixXd::Zero(n_, n_);
+    for (int k = 0; k < K_; ++k) {
+      H_(k, k) = 1.5 + u(rng);
+      H_(K_, k) = H_(k, K_) = 0.1 * u(rng);
+      H_(K_ + 1, k) = H_(k, K_ + 1) = 0.1 * u(rng);
+    }
+    H_(K_, K_) = 3 + u(rng);
+    H_(K_ + 1, K_ + 1) = 3 + u(rng);
+    H_(K_, K_ + 1) = H_(K_ + 1, K_) = 0.5 * u(rng);
+    h_ = Eigen::VectorXd::NullaryExpr(n_, [&]() { return 3 * u(rng); });
+    A_ = Eigen::MatrixXd::Zero(K_ - 1, n_);
+    for (int r = 0; r + 1 < K_; ++r) {
+      A_(r, r) = -1, A_(r, r + 1) = 1, A_(r, K_) = -(0.5 + 0.4 * u(rng)), A_(r, K_ + 1) = 0.3 * u(rng);
+    }
+    g_ = Eigen::VectorXd::Zero(n_);
+    g_(K_ - 1) = 1, g_(K_ + 1) = 1, g_(K_) = 0.5;
+  }
+  int numVars() override { return n_; }
+  int numRows() override { return K_; }
+  int numStages() override { return K_; }
+  int varStage(int i) override { return i < K_ ? i : -1; }
+  int varSlot(int i) override { return i < K_ ? 0 : i - K_; }
+  int rowStage(int r) override { return std::min(r, K_ - 1); }
+  bool bounds(double* xl, double* xu, double* gl, double* gu) override {
+    for (int i = 0; i < n_; ++i) xl[i] = -1e20, xu[i] = 1e20;
+    for (int r = 0; r + 1 < K_; ++r) gl[r] = gu[r] = 0;
+    gl[K_ - 1] = -1e20, gu[K_ - 1] = cap_;
+    return true;
+  }
+  bool startingPoint(double* x) override {
+    std::fill(x, x + n_, 0.0);
+    return true;
+  }
+  bool objective(const double* x, double* f) override {
+    const Eigen::Map<const Eigen::VectorXd> z(x, n_);
+    *f = 0.5 * z.dot(H_ * z) - h_.dot(z);
+    return true;
+  }
+  bool gradient(const double* x, double* g) override {
+    Eigen::Map<Eigen::VectorXd>(g, n_) = H_ * Eigen::Map<const Eigen::VectorXd>(x, n_) - h_;
+    return true;
+  }
+  bool rows(const double* x, double* g) override {
+    const Eigen::Map<const Eigen::VectorXd> z(x, n_);
+    Eigen::Map<Eigen::VectorXd>(g, K_ - 1) = A_ * z;
+    g[K_ - 1] = g_.dot(z);
+    return true;
+  }
+  int jacobianNonzeros() override { return static_cast<int>(jac().size()); }
+  bool jacobianStructure(int* row, int* col) override {
+    const auto e = jac();
+    for (size_t i = 0; i < e.size(); ++i) row[i] = e[i].first, col[i] = e[i].second;
+    return true;
+  }
+  bool jacobianValues(const double*, double* v) override {
+    const auto e = jac();
+    for (size_t i = 0; i < e.size(); ++i) v[i] = e[i].first < K_ - 1 ? A_(e[i].first, e[i].second) : g_(e[i].second);
+    return true;
+  }
+  int hessianNonzeros() override { return static_cast<int>(hess().size()); }
+  bool hessianStructure(int* row, int* col) override {
+    const auto e = hess();
+    for (size_t i = 0; i < e.size(); ++i) row[i] = e[i].first, col[i] = e[i].second;
+    return true;
+  }
+  bool hessianValues(const double*, double of, const double*, double* v) override {
+    const auto e = hess();
+    for (size_t i = 0; i < e.size(); ++i) v[i] = of * H_(e[i].first, e[i].second);
+    return true;
+  }
+  /// The optimum by a dense KKT solve, with the inequality row as an equality if `active`.
+  Eigen::VectorXd denseOptimum(bool active) const {
+    const int m = K_ - 1 + (active ? 1 : 0);
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n_ + m, n_ + m);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_ + m);
+    kkt.topLeftCorner(n_, n_) = H_;
+    kkt.block(n_, 0, K_ - 1, n_) = A_;
+    kkt.block(0, n_, n_, K_ - 1) = A_.transpose();
+    rhs.head(n_) = h_;
+    if (active) {
+      kkt.block(n_ + m - 1, 0, 1, n_) = g_.transpose();
+      kkt.block(0, n_ + m - 1, n_, 1) = g_;
+      rhs(n_ + m - 1) = cap_;
+    }
+    return kkt.fullPivLu().solve(rhs).head(n_);
+  }
+  double rowValue(const Eigen::VectorXd& z) const { return g_.dot(z); }
+  void setCap(double c) { cap_ = c; }
+
+ private:
+  std::vector<std::pair<int, int>> jac() const {
+    std::vector<std::pair<int, int>> e;
+    for (int r = 0; r + 1 < K_; ++r)
+      for (int c = 0; c < n_; ++c)
+        if (A_(r, c) != 0) e.emplace_back(r, c);
+    for (int c = 0; c < n_; ++c)
+      if (g_(c) != 0) e.emplace_back(K_ - 1, c);
+    return e;
+  }
+  std::vector<std::pair<int, int>> hess() const {
+    std::vector<std::pair<int, int>> e;
+    for (int a = 0; a < n_; ++a)
+      for (int b = 0; b <= a; ++b)
+        if (H_(a, b) != 0) e.emplace_back(a, b);
+    return e;
+  }
+  int K_, n_;
+  Eigen::MatrixXd H_, A_;
+  Eigen::VectorXd h_, g_;
+  double cap_ = 1e20;
+};
+
+// Two globals, coupled to each other in the Hessian's corner and both in an inequality row: against a
+// dense KKT solve with the row inactive, then active, in both modes
+TEST(StructuredIpm, TwoGlobalsInTheCornerAndAnInequalityRowMatchADenseSolve) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    for (bool nonconvex : {false, true}) {
+      SCOPED_TRACE(std::to_string(seed) + (nonconvex ? " nonconvex" : " convex"));
+      DenseStageQp prog(20 + 5 * seed, seed);
+      const Eigen::VectorXd free = prog.denseOptimum(false);
+      StructuredIpmSettings st;
+      st.nonconvex = nonconvex;
+      for (int pass = 0; pass < 2; ++pass) {
+        // pass 1: the row's cap one unit below its value at the free optimum, so it must bind
+        const double cap = pass == 0 ? prog.rowValue(free) + 1 : prog.rowValue(free) - 1;
+        prog.setCap(cap);
+        const Eigen::VectorXd want = prog.denseOptimum(pass == 1);
+        StructuredIpm<2, 1> ipm(st);
+        std::string err;
+        ASSERT_TRUE(ipm.setup(prog, &err)) << err;
+        IpmPoint pt;
+        const StructuredIpmResult r = ipm.solve(prog, &pt, false);
+        ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+        for (int i = 0; i < want.size(); ++i) EXPECT_NEAR(pt.x[i], want(i), 1e-7) << "pass " << pass << " var " << i;
+        if (pass == 1) EXPECT_NEAR(prog.rowValue(Eigen::Map<const Eigen::VectorXd>(pt.x.data(), want.size())), cap, 1e-7);
+      }
+    }
+  }
+}
+
 // The refinement's nonconvex collocation program by the structured interior point (nonconvex mode, t_f
 // global) against IPOPT, from the same start, on the shipped refined scenarios at a coarse mesh; both at
 // tol 1e-12 (at 1e-10 gamma differed by 1.0e-4 deg where it leaves its bound at 1.4 m/s: accuracy, not
