@@ -9,6 +9,15 @@ import time
 import pytest
 
 import tiltwing
+from conftest import scenario_text
+
+REFINE_STRUCTURED = "  solver: structured       # the block-tridiagonal interior point (docs/planner.md); ipopt finds the same optimum\n"
+
+
+def slow_scenario():
+    # forward_ci refined by IPOPT: a plan of about 3 s, long enough to interrupt and to watch the GIL
+    # (the structured refinement plans it in under 1 s)
+    return tiltwing.parse_scenario(scenario_text((REFINE_STRUCTURED, "  solver: ipopt\n")), "slow_forward_ci.yaml")
 
 
 def test_interrupt_in_a_python_controller(scenario, planned):
@@ -27,7 +36,8 @@ def test_interrupt_in_a_python_controller(scenario, planned):
     assert tiltwing.simulate(scenario, planned, controller="open_loop").ok
 
 
-def test_interrupt_planning(scenario):
+def test_interrupt_planning():
+    scenario = slow_scenario()
     timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
@@ -39,8 +49,9 @@ def test_interrupt_planning(scenario):
     assert time.monotonic() - start < 3
 
 
-def test_the_gil_is_released_while_planning(scenario):
+def test_the_gil_is_released_while_planning():
     # the main thread keeps running Python while another thread plans: its longest pause stays short
+    scenario = slow_scenario()
     worker = threading.Thread(target=tiltwing.plan, args=(scenario,))
     start = time.monotonic()
     worker.start()
