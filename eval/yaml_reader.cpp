@@ -304,7 +304,8 @@ namespace {
 bool blankAt(const std::string& line, size_t i) { return i >= line.size() || line[i] == ' ' || line[i] == '\t'; }
 
 // yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
-// block-level token starts: ",a: b", "- a\n,", "&x ,". Such a ',' is a syntax error in YAML anyway, so
+// block-level token starts: ",a: b", "- a\n,", "&x ,", or right after a quoted scalar outside a flow
+// collection: "'x',". Such a ',' is a syntax error in YAML anyway, so
 // the text is scanned for it first. Returns false with the 1-based line and column of the first one.
 // Quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
 // a more indented line are skipped.
@@ -315,6 +316,7 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
   char quote = 0;           // inside a quoted scalar (which may span lines)
   int block_parent = -1;    // inside a block scalar: its lines are indented deeper than this
   bool plain_open = false;  // the previous line ended inside a plain scalar
+  bool after_quote = false; // a quoted scalar outside [ ] and { } has just closed: no ',' may follow
   for (int l = 1; std::getline(in, line); ++l) {
     size_t indent = 0;
     while (indent < line.size() && line[indent] == ' ') ++indent;
@@ -330,16 +332,24 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
       if (quote == '\'') {
         if (c == '\'') {
           if (i + 1 < line.size() && line[i + 1] == '\'') ++i;
-          else quote = 0, token_start = false;
+          else quote = 0, token_start = false, after_quote = depth == 0;
         }
         continue;
       }
       if (quote == '"') {
         if (c == '\\') ++i;
-        else if (c == '"') quote = 0, token_start = false;
+        else if (c == '"') quote = 0, token_start = false, after_quote = depth == 0;
         continue;
       }
       if (c == ' ' || c == '\t') continue;
+      if (after_quote) {
+        after_quote = false;
+        if (c == ',') {
+          *line_no = l;
+          *column = static_cast<int>(i) + 1;
+          return false;
+        }
+      }
       if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
       if (depth > 0) {
         if (c == '[' || c == '{') ++depth;
@@ -382,6 +392,7 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
       }
     }
     plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0;
+    after_quote = false;
   }
   return true;
 }

@@ -36,10 +36,17 @@ fi
 status=0
 for target in $targets; do
   log="$work/fuzz_$target.log"
-  # -timeout: an input slower than 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug too
-  if ! "build-asan/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -print_final_stats=1 -dict="tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts/$target-" \
-      "$work/corpus_$target" >"$log" 2>&1; then
+  # -timeout: an input slower than 10 s is a hang; -rss_limit_mb: one that needs 2 GB is a bug too.
+  # On the RSS limit libFuzzer prints ASan's heap profile before it saves the input. That profile looks
+  # up each live chunk's allocation stack in a linear list, so on yaml-cpp's runaway (8 million chunks)
+  # it ran for over 10 minutes with stacks of 3 or more frames, and the run was killed with the input
+  # unsaved. Without allocation stacks it takes seconds; ASan's reports then lack the allocation and free
+  # stacks, which the saved input gives back when replayed by fuzz_regression_tests under the sanitizers.
+  # The outer timeout bounds whatever else a report may do.
+  if ! ASAN_OPTIONS="malloc_context_size=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+      timeout --kill-after=10 "$((seconds + 180))" "build-asan/bin/fuzz_$target" -max_total_time="$seconds" \
+      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="tests/fuzz/$target.dict" \
+      -artifact_prefix="$work/artifacts/$target-" "$work/corpus_$target" >"$log" 2>&1; then
     status=1
     echo "fuzz_$target: FOUND A PROBLEM (see $log; the input is in $work/artifacts/):"
     grep -E "ERROR|fuzz_$target:|SUMMARY|Test unit written" "$log" | head -20 || true

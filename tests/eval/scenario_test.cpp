@@ -154,7 +154,8 @@ TEST(Scenario, PathThatDoublesBackIsReported) {
 // it first, and must still accept the commas that YAML allows
 TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
   for (const char* text : {",ame: nan\naircraft: ../models/vahana.xml\n", "name: t\n- a\n,\n", "name: &x ,\n",
-                           "# c\n  ,name: t\n", "---\n,\n", "!,an\ncriaa.,/e.f}\n", "name: !t,x\n", "*a,\n"}) {
+                           "# c\n  ,name: t\n", "---\n,\n", "!,an\ncriaa.,/e.f}\n", "name: !t,x\n", "*a,\n",
+                           "'',\n", "'x' , 1\n", "\"x\",\n", "&a 'x',\n", "!t 'x' ,\n", "'x\n y',\n"}) {
     const std::string e = errorOf(text);
     EXPECT_NE(e.find("YAML syntax error: ',' at column"), std::string::npos) << text << ": " << e;
     EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
@@ -164,7 +165,8 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
   const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
   EXPECT_FALSE(sc.name.empty());
   for (const char* text : {"name: a, b\n", "name: 'x,\n  ,y'\n", "name: \"x\n,y\"\n", "name: a\n  ,b\n",
-                           "name: |\n  ,x\n", "name: !!str a,b\n"}) {
+                           "name: |\n  ,x\n", "name: !!str a,b\n",
+                           "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n", "name: 'x' # ,\n"}) {
     const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
     EXPECT_EQ(e.find("outside a flow collection"), std::string::npos) << text << ": " << e;
   }
