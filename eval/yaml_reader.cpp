@@ -1,5 +1,6 @@
 #include "eval/yaml_reader.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -304,19 +305,21 @@ namespace {
 bool blankAt(const std::string& line, size_t i) { return i >= line.size() || line[i] == ' ' || line[i] == '\t'; }
 
 // yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
-// block-level token starts: ",a: b", "- a\n,", "&x ,", or right after a quoted scalar outside a flow
-// collection: "'x',". Such a ',' is a syntax error in YAML anyway, so
-// the text is scanned for it first. Returns false with the 1-based line and column of the first one.
+// block-level token starts: ",a: b", "- a\n,", "&x ,", or after a quoted scalar outside a flow
+// collection: "'x',", "'' '''',". Such text is a syntax error in YAML anyway (after a quoted scalar at
+// block level only ':' or a comment may follow on its line), so
+// the text is scanned for it first. Returns false with the 1-based line and column of the first one and
+// the character found there.
 // Quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
 // a more indented line are skipped.
-bool findStrayComma(const std::string& text, int* line_no, int* column) {
+bool findStrayComma(const std::string& text, int* line_no, int* column, char* found) {
   std::istringstream in(text);
   std::string line;
   int depth = 0;            // inside [ ] and { }
   char quote = 0;           // inside a quoted scalar (which may span lines)
   int block_parent = -1;    // inside a block scalar: its lines are indented deeper than this
   bool plain_open = false;  // the previous line ended inside a plain scalar
-  bool after_quote = false; // a quoted scalar outside [ ] and { } has just closed: no ',' may follow
+  bool after_quote = false; // a quoted scalar outside [ ] and { } has closed: only ':' or '#' may follow
   for (int l = 1; std::getline(in, line); ++l) {
     size_t indent = 0;
     while (indent < line.size() && line[indent] == ' ') ++indent;
@@ -344,9 +347,10 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
       if (c == ' ' || c == '\t') continue;
       if (after_quote) {
         after_quote = false;
-        if (c == ',') {
+        if (c != ':' && c != '#') {
           *line_no = l;
           *column = static_cast<int>(i) + 1;
+          *found = c;
           return false;
         }
       }
@@ -364,6 +368,7 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
       if (c == ',') {
         *line_no = l;
         *column = static_cast<int>(i) + 1;
+        *found = c;
         return false;
       }
       if (c == '[' || c == '{') {
@@ -401,10 +406,17 @@ bool findStrayComma(const std::string& text, int* line_no, int* column) {
 
 YAML::Node parseYamlText(const std::string& text, const std::string& file) {
   int stray_line = 0, stray_column = 0;
-  if (!findStrayComma(text, &stray_line, &stray_column)) {
-    throw ScenarioError(file + ":" + std::to_string(stray_line) + ": YAML syntax error: ',' at column " +
-                        std::to_string(stray_column) + " outside a flow collection ([...] or {...}); quote a value "
-                        "that starts with a comma");
+  char stray = 0;
+  if (!findStrayComma(text, &stray_line, &stray_column, &stray)) {
+    const std::string where = file + ":" + std::to_string(stray_line) + ": YAML syntax error: ";
+    if (stray == ',') {
+      throw ScenarioError(where + "',' at column " + std::to_string(stray_column) +
+                          " outside a flow collection ([...] or {...}); quote a value that starts with a comma");
+    }
+    const unsigned char b = static_cast<unsigned char>(stray);
+    const std::string shown = std::isprint(b) ? "'" + std::string(1, stray) + "'" : "byte " + std::to_string(b);
+    throw ScenarioError(where + shown + " at column " + std::to_string(stray_column) +
+                        " after a quoted scalar; outside [...] and {...} only ':' or a comment may follow one on its line");
   }
   std::vector<YAML::Node> docs;
   try {

@@ -161,12 +161,21 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
     EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
   }
   EXPECT_NE(errorOf("name: t\n- a\n  ,\n- b\n,\n").find(":5: YAML syntax error: ',' at column 1"), std::string::npos);
+  // after a quoted scalar outside a flow collection only ':' or a comment may follow ("'' '''',", found
+  // by the fuzzer, made yaml-cpp allocate without end as "'',"); the second quoted scalar is reported
+  for (const char* text : {"'' '''',\n", "'x' 'y'\n", "name: 'x' y\n", "\"a\" - b\n"}) {
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("after a quoted scalar; outside [...] and {...} only ':' or a comment may follow"), std::string::npos)
+        << text << ": " << e;
+  }
+  EXPECT_NE(errorOf("name: 'x' y\n").find(":1: YAML syntax error: 'y' at column 11"), std::string::npos);
   // commas inside plain, quoted, flow and block scalars, comments, and a continued plain scalar
   const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
   EXPECT_FALSE(sc.name.empty());
   for (const char* text : {"name: a, b\n", "name: 'x,\n  ,y'\n", "name: \"x\n,y\"\n", "name: a\n  ,b\n",
                            "name: |\n  ,x\n", "name: !!str a,b\n",
-                           "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n", "name: 'x' # ,\n"}) {
+                           "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n", "name: 'x' # ,\n",
+                           "'name': t\n", "\"name\" : t\n"}) {
     const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
     EXPECT_EQ(e.find("outside a flow collection"), std::string::npos) << text << ": " << e;
   }
