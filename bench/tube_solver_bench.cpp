@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   TubeProblem tp = tubeProblem(c, m.ps, m.p1.tau, ref, ig.trim);
-  DcPairCache cache;
+  TubeSetUpCache cache;
   std::printf("tube_solver_bench: %s, %zu steps; IPOPT tol %g, structured tol %g; warm starts as in the planner\n",
               sc.name.c_str(), tp.delta.size(), s.tube.tol, s.tube.structured_tol);
   std::printf("%5s %10s %5s %10s %10s %5s %10s %8s %10s %12s %12s\n", "inner", "IPOPT [s]", "its", "s/it",
@@ -117,25 +117,30 @@ int main(int argc, char** argv) {
     std::printf("structured set-up failed: %s\n", err.c_str());
     return 1;
   }
-  double best = 1e300;
-  StructuredIpmTiming bt;
-  int its = 0;
-  for (int r = 0; r < repeat; ++r) {
-    IpmPoint pt;
-    const auto t0 = std::chrono::steady_clock::now();
-    const StructuredIpmResult out = ipm.solve(prog, &pt, false);
-    const double wall = since(t0);
-    if (wall < best) {
-      best = wall;
-      bt = ipm.timing();
-      its = out.iterations;
+  // with the slack reset (the default) and without it, on the same program
+  const double resets[2] = {is.slack_reset, 0.0};
+  for (const double reset : resets) {
+    ipm.settings().slack_reset = reset;
+    double best = 1e300;
+    StructuredIpmTiming bt;
+    int its = 0;
+    for (int r = 0; r < repeat; ++r) {
+      IpmPoint pt;
+      const auto t0 = std::chrono::steady_clock::now();
+      const StructuredIpmResult out = ipm.solve(prog, &pt, false);
+      const double wall = since(t0);
+      if (wall < best) {
+        best = wall;
+        bt = ipm.timing();
+        its = out.iterations;
+      }
     }
+    const double per = 1e3 / std::max(1, its);
+    std::printf("\nstructured, first program cold, slack reset %g, best of %d: %d iterations, %.4f s, per iteration [ms]: "
+                "total %.3f = evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves %.3f (%d) + rest %.3f\n",
+                reset, repeat, its, best, best * per, bt.eval_s * per, bt.assemble_s * per, bt.factor_s * per,
+                bt.factorizations, bt.solve_s * per, bt.solves,
+                (best - bt.eval_s - bt.assemble_s - bt.factor_s - bt.solve_s) * per);
   }
-  const double per = 1e3 / std::max(1, its);
-  std::printf("\nstructured, first program cold, best of %d: %d iterations, %.4f s, per iteration [ms]: total %.3f = "
-              "evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves %.3f (%d) + rest %.3f\n",
-              repeat, its, best, best * per, bt.eval_s * per, bt.assemble_s * per, bt.factor_s * per,
-              bt.factorizations, bt.solve_s * per, bt.solves,
-              (best - bt.eval_s - bt.assemble_s - bt.factor_s - bt.solve_s) * per);
   return 0;
 }

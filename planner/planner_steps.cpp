@@ -336,6 +336,8 @@ bool initialGuess(const PlannerContext& c, const DcDecomposition& dc, const Path
     return alphaBounds(p, dc, c.s.tube.alpha_e_max, e[k], tau[k], a_ref, lo, hi);
   };
   out->trim = trimAngles(fk, target, bounds, c.bc.iw0 - c.bc.gamma0);
+  out->energy = e;
+  out->tau = tau;
   const TrimResult& trim = out->trim;
   if (trim.empty_step >= 0) {
     const size_t k = static_cast<size_t>(trim.empty_step);
@@ -395,12 +397,29 @@ TubeProblem tubeProblem(const PlannerContext& c, const PathSamples& ps, const st
   return tp;
 }
 
-void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& guess, DcPairCache* cache,
+TubeSetUpCache tubeSetUpCache(const InitialGuess& ig, size_t n) {
+  TubeSetUpCache cache;
+  // E holds the N + 1 points, the steps use the first N
+  if (ig.trim.alpha_lo.size() != n || ig.energy.size() < n || ig.tau.size() < n) return cache;
+  cache.pairs.assign(n, DcPair{});
+  cache.energy.assign(n, -1);
+  cache.alpha_lo = ig.trim.alpha_lo;
+  cache.alpha_hi = ig.trim.alpha_hi;
+  cache.alpha_energy.assign(ig.energy.begin(), ig.energy.begin() + n);
+  cache.alpha_tau.assign(ig.tau.begin(), ig.tau.begin() + n);
+  return cache;
+}
+
+void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& guess, TubeSetUpCache* cache,
                TubeProblem* tp, PlanResult* res) {
   const size_t n = tp->delta.size();
   if (cache->pairs.size() != n) {
     cache->pairs.assign(n, DcPair{});
     cache->energy.assign(n, -1);
+    cache->alpha_lo.assign(n, 0);
+    cache->alpha_hi.assign(n, 0);
+    cache->alpha_energy.assign(n, -1);
+    cache->alpha_tau.assign(n, 0);
   }
   tp->energy = guess.energy;
   tp->gamma_guess = guess.gamma;
@@ -413,9 +432,15 @@ void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& 
     // the alpha interval where the guess flies (it may have left the trim's)
     const double a_guess = guess.iw[k] - guess.gamma[k];
     double lo = 0, hi = 0;
-    if (alphaBounds(c.p, dc, c.s.tube.alpha_e_max, tp->energy[k], tp->tau[k], a_guess, &lo, &hi)) {
-      tp->alpha_lo[k] = lo;
-      tp->alpha_hi[k] = hi;
+    if (cache->alpha_energy[k] == tp->energy[k] && cache->alpha_tau[k] == tp->tau[k] && a_guess >= cache->alpha_lo[k] &&
+        a_guess <= cache->alpha_hi[k]) {
+      tp->alpha_lo[k] = cache->alpha_lo[k];
+      tp->alpha_hi[k] = cache->alpha_hi[k];
+    } else if (alphaBounds(c.p, dc, c.s.tube.alpha_e_max, tp->energy[k], tp->tau[k], a_guess, &lo, &hi)) {
+      tp->alpha_lo[k] = cache->alpha_lo[k] = lo;
+      tp->alpha_hi[k] = cache->alpha_hi[k] = hi;
+      cache->alpha_energy[k] = tp->energy[k];
+      cache->alpha_tau[k] = tp->tau[k];
     }
     if (cache->energy[k] != tp->energy[k]) {
       if (c.s.dc.mode == DcSettings::Mode::PerStep) {
@@ -435,7 +460,7 @@ void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& 
 bool innerLoop(const PlannerContext& c, const DcDecomposition& dc, const PathSamples& ps, const Reference& ref,
                const InitialGuess& ig, int outer, TubeProblem* tp, Guess* guess, Tube* tube, PlanResult* res) {
   TubeWarmStart warm;  // primal-dual point of the previous inner iteration
-  DcPairCache cache;
+  TubeSetUpCache cache = tubeSetUpCache(ig, tp->delta.size());
   for (int inner = 1; inner <= c.s.loop.inner_max_iter; ++inner) {
     const auto t0 = Clock::now();
     setUpTube(c, dc, *guess, &cache, tp, res);

@@ -92,6 +92,8 @@ void rolloutGuess(const PlannerContext& c, const PathSamples& ps, const std::vec
 struct InitialGuess {
   TrimResult trim;
   std::string trim_note;
+  std::vector<double> energy;  // (N + 1) and
+  std::vector<double> tau;     // (N): the E_k and tau_k the trim's alpha intervals were found at
 };
 
 /// The initial feasible guess: the trim alpha of each step, a tilt tracker on the trim's i_w, and one
@@ -102,17 +104,26 @@ bool initialGuess(const PlannerContext& c, const DcDecomposition& dc, const Path
                   PlanResult* res);
 
 /// The DC pair of each step, remade only when its E_k changes (tau is fixed within an outer iteration).
-struct DcPairCache {
+/// What setUpTube keeps between the inner iterations of one outer iteration, where E and tau stay fixed
+/// (unless loop.update_energy): the DC pairs and the alpha intervals of the alpha_e bound.
+struct TubeSetUpCache {
   std::vector<DcPair> pairs;   // (N)
   std::vector<double> energy;  // (N) the E_k each pair was made for; -1: none yet
+  // (N) each) the interval alphaBounds found, for the E_k and tau_k it was found at (-1: none). A guess
+  // whose alpha lies inside it would walk the same interval out again, at ~100 evaluations per step
+  std::vector<double> alpha_lo, alpha_hi, alpha_energy, alpha_tau;
 };
+
+/// A cache for the first set-up of an outer iteration: the trim's alpha intervals, which alphaBounds would
+/// walk out again from any alpha inside them at the same E and tau (empty if `ig` has no n steps).
+TubeSetUpCache tubeSetUpCache(const InitialGuess& ig, size_t n);
 
 /// The parts of P2 that stay fixed over one outer iteration, with the trim's alpha bounds.
 TubeProblem tubeProblem(const PlannerContext& c, const PathSamples& ps, const std::vector<double>& tau,
                         const Reference& ref, const TrimResult& trim);
 
 /// Sets P2 up around `guess`: its states, the alpha interval each step flies in, and the DC refits.
-void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& guess, DcPairCache* cache,
+void setUpTube(const PlannerContext& c, const DcDecomposition& dc, const Guess& guess, TubeSetUpCache* cache,
                TubeProblem* tp, PlanResult* res);
 
 /// The inner loop of outer iteration `outer`: P2 solves, each followed by the tight tube and a rollout

@@ -528,6 +528,22 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       break;
     }
     timing_.eval_s += seconds(t0, clock::now());
+    // slack reset: an inequality row's slack is only an auxiliary, so where g(x) itself lies inside the
+    // row's bounds and no nearer to them than slack_reset times the slack's own distance, the slack moves
+    // to g(x) and the row's residual vanishes. On P2 the residual of inactive rows (36)-(37), kept up by
+    // the rows' curvature along long damped steps, otherwise outlived the complementarity by ~10 iterations
+    if (s_.slack_reset > 0 && !s_.nonconvex && it > 0) {
+      const double kr = s_.slack_reset;
+      for (int r = 0; r < m; ++r) {
+        if (w.eq[r]) continue;
+        const double g = w.g[r];
+        const double dl = w.has_gl[r] ? g - w.gl[r] : 0, du = w.has_gu[r] ? w.gu[r] - g : 0;
+        if ((w.has_gl[r] && !(dl >= kr * w.ssl[r])) || (w.has_gu[r] && !(du >= kr * w.ssu[r]))) continue;
+        w.s[r] = g;
+        if (w.has_gl[r]) w.ssl[r] = dl;
+        if (w.has_gu[r]) w.ssu[r] = du;
+      }
+    }
     // ---- residuals
     for (int i = 0; i < n; ++i) w.rx[i] = w.fixed[i] ? 0 : w.grad[i] - w.zl[i] + w.zu[i];
     for (int e = 0; e < w.nj; ++e) {

@@ -61,6 +61,9 @@ struct StructuredIpmSettings {
   int refinement_steps = 2;    // iterative refinement against the unregularised KKT matrix, at most
   double refinement_tol = 1e-10;  // refinement stops once the residual is below this times the right-hand side
   double infeasible_dual = 1e8;  // multipliers beyond this (relative) trigger the infeasibility test
+  double slack_reset = 0.9;    // an inequality row's slack jumps to g(x) where g(x) lies inside the bounds at
+                               // no less than this fraction of the slack's distance to them (0: never). Not
+                               // in the nonconvex mode, where it cost the refinement 3 iterations (63 vs 60)
   int print_level = 0;         // > 0: one line per iteration on stderr
   bool nonconvex = false;      // a nonconvex program (nonlinear equality rows, indefinite Hessian): IPOPT's
                                // inertia correction and monotone barrier, without its filter line search

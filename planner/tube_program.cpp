@@ -405,6 +405,7 @@ bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWar
   StructuredIpmSettings is;
   is.max_iter = s.max_iter;
   is.tol = s.structured_tol;
+  is.print_level = s.print_level;  // > 0: one line per iteration on stderr
   StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(is);
   std::string err;
   if (!ipm.setup(prog, &err)) {

@@ -33,7 +33,7 @@ struct TubeSettings {
   bool warm_start = true;                // start each inner P2 iteration from the previous primal-dual point
   bool has_iw_final = false;             // impose i_w(s_f) = iw_final
   double iw_final = 0;                   // [rad]
-  int print_level = 0;                   // IPOPT's own output (0: silent)
+  int print_level = 0;                   // IPOPT's own output (0: silent); structured: > 0 one line per iteration
 };
 
 /// One instance of P2-double-dagger around a guess.

@@ -7,6 +7,7 @@
 #include "planner/aerodynamics.h"
 #include "planner/bisect.h"
 #include "planner/planner_steps.h"
+#include "tests/support/meshed_scenario.h"
 
 namespace tiltwing {
 namespace {
@@ -222,7 +223,7 @@ TEST(PlannerSteps, GuessTubeAndInnerLoopOnTheCruiseCase) {
     EXPECT_LE(t, c.p.torque_max);
   }
   TubeProblem tp = tubeProblem(c.context(), m.ps, m.p1.tau, ref, ig.trim);
-  DcPairCache cache;
+  TubeSetUpCache cache;
   setUpTube(c.context(), *dc, guess, &cache, &tp, &res);
   EXPECT_EQ(tp.energy, guess.energy);
   ASSERT_EQ(cache.energy.size(), n);
@@ -236,6 +237,44 @@ TEST(PlannerSteps, GuessTubeAndInnerLoopOnTheCruiseCase) {
   EXPECT_EQ(tube.lo.size(), n + 1);
   for (size_t k = 0; k <= n; ++k) EXPECT_LE(tube.lo[k], tube.hi[k]);
   EXPECT_NEAR(res.final_tube_width * 180 / M_PI, res.iterations.back().tube_width_max_deg, 1e-9);
+}
+
+// the set-up's cache of alpha intervals (seeded from the trim, then its own) against walking every
+// interval out afresh, on a shipped scenario: at the guess, and at a guess whose alpha moved
+TEST(PlannerSteps, CachedAlphaIntervalsMatchAFreshSetUp) {
+  MeshedScenario ms;
+  ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/forward.yaml"), 100, &ms))
+      << ms.res.diagnosis;
+  const PlannerContext c = ms.context();
+  const Reference ref{ms.p1.ps.gamma, ms.p1.ps.gamma_rate};
+  Guess guess;
+  guess.energy = ms.p1.p1.energy;
+  InitialGuess ig;
+  ASSERT_TRUE(initialGuess(c, *ms.dc, ms.p1.ps, ms.p1.p1.tau, ref, &guess, &ig, &ms.res)) << ms.res.diagnosis;
+  const size_t n = ms.p1.ps.delta.size();
+  TubeSetUpCache cached = tubeSetUpCache(ig, n);
+  ASSERT_EQ(cached.alpha_lo.size(), n);
+  int inside = 0;  // steps whose guess flies inside the trim's interval: the seeded entries that are used
+  for (size_t k = 0; k < n; ++k) {
+    const double a = guess.iw[k] - guess.gamma[k];
+    inside += a >= ig.trim.alpha_lo[k] && a <= ig.trim.alpha_hi[k];
+  }
+  EXPECT_GT(inside, static_cast<int>(n / 2));
+  for (int round = 0; round < 3; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    if (round == 2) {
+      for (double& iw : guess.iw) iw += 0.05;  // 2.9 deg: some steps leave their interval
+    }
+    TubeProblem ta = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim), tb = ta;
+    TubeSetUpCache fresh;
+    setUpTube(c, *ms.dc, guess, &cached, &ta, &ms.res);
+    setUpTube(c, *ms.dc, guess, &fresh, &tb, &ms.res);
+    for (size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(ta.alpha_lo[k], tb.alpha_lo[k], 1e-12) << "k = " << k;
+      EXPECT_NEAR(ta.alpha_hi[k], tb.alpha_hi[k], 1e-12) << "k = " << k;
+      EXPECT_EQ(ta.g[k].c0, tb.g[k].c0);
+    }
+  }
 }
 
 TEST(PlannerSteps, TheChainPlansTheCruiseCase) {

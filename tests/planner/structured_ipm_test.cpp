@@ -253,7 +253,7 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
     InitialGuess ig;
     ASSERT_TRUE(initialGuess(c, *dc, m.ps, m.p1.tau, ref, &guess, &ig, &res)) << res.diagnosis;
     TubeProblem tp = tubeProblem(c, m.ps, m.p1.tau, ref, ig.trim);
-    DcPairCache cache;
+    TubeSetUpCache cache;
     TubeWarmStart warm_a, warm_b;
     for (int inner = 1; inner <= 2; ++inner) {
       SCOPED_TRACE("inner iteration " + std::to_string(inner));
@@ -717,7 +717,9 @@ TEST(StructuredIpm, TwoGlobalsInTheCornerAndAnInequalityRowMatchADenseSolve) {
         const StructuredIpmResult r = ipm.solve(prog, &pt, false);
         ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
         for (int i = 0; i < want.size(); ++i) EXPECT_NEAR(pt.x[i], want(i), 1e-7) << "pass " << pass << " var " << i;
-        if (pass == 1) EXPECT_NEAR(prog.rowValue(Eigen::Map<const Eigen::VectorXd>(pt.x.data(), want.size())), cap, 1e-7);
+        if (pass == 1) {
+          EXPECT_NEAR(prog.rowValue(Eigen::Map<const Eigen::VectorXd>(pt.x.data(), want.size())), cap, 1e-7);
+        }
       }
     }
   }
