@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   TubeProblem tp = tubeProblem(c, m.ps, m.p1.tau, ref, ig.trim);
-  TubeSetUpCache cache;
+  TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
   std::printf("tube_solver_bench: %s, %zu steps; IPOPT tol %g, structured tol %g; warm starts as in the planner\n",
               sc.name.c_str(), tp.delta.size(), s.tube.tol, s.tube.structured_tol);
   std::printf("%5s %10s %5s %10s %10s %5s %10s %8s %10s %12s %12s\n", "inner", "IPOPT [s]", "its", "s/it",
@@ -113,10 +113,13 @@ int main(int argc, char** argv) {
   is.tol = ts.structured_tol;
   StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(is);
   std::string err;
+  const auto t_setup = std::chrono::steady_clock::now();
   if (!ipm.setup(prog, &err)) {
     std::printf("structured set-up failed: %s\n", err.c_str());
     return 1;
   }
+  std::printf("\nstructured set-up (structure, KKT targets, buffers), once per solve in the planner: %.2f ms\n",
+              1e3 * since(t_setup));
   // with the slack reset (the default) and without it, on the same program
   const double resets[2] = {is.slack_reset, 0.0};
   for (const double reset : resets) {

@@ -305,22 +305,29 @@ namespace {
 bool blankAt(const std::string& line, size_t i) { return i >= line.size() || line[i] == ' ' || line[i] == '\t'; }
 
 // yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
-// block-level token starts: ",a: b", "- a\n,", "&x ,", or after a quoted scalar outside a flow
-// collection: "'x',", "'' '''',". Such text is a syntax error in YAML anyway (after a quoted scalar at
-// block level only ':' or a comment may follow on its line), so
-// the text is scanned for it first. Returns false with the 1-based line and column of the first one and
-// the character found there.
-// Quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
-// a more indented line are skipped.
-bool findStrayComma(const std::string& text, int* line_no, int* column, char* found) {
+// block-level token starts (",a: b", "- a\n,", "&x ,") or after a quoted scalar outside a flow
+// collection ("'x',", "'' '''',", "'x'\n  ,"). Such text is a syntax error in YAML anyway: at block
+// level only ':' or a comment may follow a quoted scalar on its line. So the text is scanned for it
+// first; quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
+// a more indented line are skipped. Returns false with the first such token in `found`.
+struct StrayToken {
+  int line = 0, column = 0;  // 1-based
+  char c = 0;
+  bool after_quote = false;  // it follows a quoted scalar on the same line
+};
+
+bool findStrayToken(const std::string& text, StrayToken* found) {
   std::istringstream in(text);
   std::string line;
-  int depth = 0;            // inside [ ] and { }
-  char quote = 0;           // inside a quoted scalar (which may span lines)
-  int block_parent = -1;    // inside a block scalar: its lines are indented deeper than this
-  bool plain_open = false;  // the previous line ended inside a plain scalar
-  bool after_quote = false; // a quoted scalar outside [ ] and { } has closed: only ':' or '#' may follow
+  int depth = 0;             // inside [ ] and { }
+  char quote = 0;            // inside a quoted scalar (which may span lines)
+  int block_parent = -1;     // inside a block scalar: its lines are indented deeper than this
+  bool plain_open = false;   // the previous line ended inside a plain scalar
+  bool flow_start = false;   // inside [ ] or { }: a token may start here (a quote opens only there)
+  bool flow_quoted = false;  // inside [ ] or { }: a quoted scalar has just closed (JSON-like "a":b)
   for (int l = 1; std::getline(in, line); ++l) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF line ends
+    bool after_quote = false;  // a quoted scalar at block level has closed on this line
     size_t indent = 0;
     while (indent < line.size() && line[indent] == ' ') ++indent;
     const bool blank = indent == line.size();
@@ -330,49 +337,69 @@ bool findStrayComma(const std::string& text, int* line_no, int* column, char* fo
     }
     bool token_start = !(plain_open && indent > 0 && depth == 0 && quote == 0);
     if (blank) continue;
+    auto stray = [&](size_t i, bool after) {
+      found->line = l;
+      found->column = static_cast<int>(i) + 1;
+      found->c = line[i];
+      found->after_quote = after;
+      return false;
+    };
+    auto closeQuote = [&]() {
+      quote = 0;
+      token_start = false;
+      after_quote = depth == 0;
+      flow_quoted = depth > 0;
+      flow_start = false;
+    };
     for (size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
       if (quote == '\'') {
         if (c == '\'') {
           if (i + 1 < line.size() && line[i + 1] == '\'') ++i;
-          else quote = 0, token_start = false, after_quote = depth == 0;
+          else closeQuote();
         }
         continue;
       }
       if (quote == '"') {
         if (c == '\\') ++i;
-        else if (c == '"') quote = 0, token_start = false, after_quote = depth == 0;
+        else if (c == '"') closeQuote();
         continue;
       }
       if (c == ' ' || c == '\t') continue;
-      if (after_quote) {
-        after_quote = false;
-        if (c != ':' && c != '#') {
-          *line_no = l;
-          *column = static_cast<int>(i) + 1;
-          *found = c;
-          return false;
-        }
-      }
       if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
+      if (after_quote) {
+        if (c != ':') return stray(i, true);
+        after_quote = false;  // a quoted key: its value follows
+      }
       if (depth > 0) {
-        if (c == '[' || c == '{') ++depth;
-        if (c == ']' || c == '}') --depth, token_start = true;
-        if (c == '"' || c == '\'') quote = c;
+        const bool quoted_before = flow_quoted;
+        flow_quoted = false;
+        if (c == '[' || c == '{') {
+          ++depth;
+          flow_start = true;
+        } else if (c == ']' || c == '}') {
+          --depth;
+          token_start = true;
+          flow_start = false;
+        } else if (c == ',') {
+          flow_start = true;
+        } else if ((c == ':' || c == '?') && (blankAt(line, i + 1) || (c == ':' && quoted_before))) {
+          flow_start = true;
+        } else if ((c == '"' || c == '\'') && flow_start) {
+          quote = c;
+        } else {
+          flow_start = false;  // inside a plain scalar: a quote here is part of it (pilot's)
+        }
         continue;
       }
       if (!token_start) {
         if (c == ':' && blankAt(line, i + 1)) token_start = true;
         continue;
       }
-      if (c == ',') {
-        *line_no = l;
-        *column = static_cast<int>(i) + 1;
-        *found = c;
-        return false;
-      }
+      if (c == ',') return stray(i, false);
       if (c == '[' || c == '{') {
         ++depth;
+        flow_start = true;
       } else if (c == '"' || c == '\'') {
         quote = c;
       } else if ((c == '-' || c == '?' || c == ':') && blankAt(line, i + 1)) {
@@ -396,8 +423,8 @@ bool findStrayComma(const std::string& text, int* line_no, int* column, char* fo
         token_start = false;  // a plain scalar
       }
     }
-    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0;
-    after_quote = false;
+    // a line that ended with a quoted scalar ended no plain scalar: the next line starts a token
+    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0 && !after_quote;
   }
   return true;
 }
@@ -405,17 +432,31 @@ bool findStrayComma(const std::string& text, int* line_no, int* column, char* fo
 }  // namespace
 
 YAML::Node parseYamlText(const std::string& text, const std::string& file) {
-  int stray_line = 0, stray_column = 0;
-  char stray = 0;
-  if (!findStrayComma(text, &stray_line, &stray_column, &stray)) {
-    const std::string where = file + ":" + std::to_string(stray_line) + ": YAML syntax error: ";
-    if (stray == ',') {
-      throw ScenarioError(where + "',' at column " + std::to_string(stray_column) +
+  // YAML's character set has no C0 control characters but tab, line feed and carriage return, and no DEL;
+  // yaml-cpp 0.7 skips a NUL where a token starts, so "\0," reached the endless ',' above
+  int line = 1;
+  size_t line_start = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char b = static_cast<unsigned char>(text[i]);
+    if (b == '\n') {
+      ++line;
+      line_start = i + 1;
+    } else if ((b < 0x20 && b != '\t' && b != '\r') || b == 0x7f) {
+      throw ScenarioError(file + ":" + std::to_string(line) + ": YAML syntax error: control character (byte " +
+                          std::to_string(b) + ") at column " + std::to_string(i - line_start + 1) +
+                          "; YAML allows only tab, line feed and carriage return");
+    }
+  }
+  StrayToken stray;
+  if (!findStrayToken(text, &stray)) {
+    const std::string where = file + ":" + std::to_string(stray.line) + ": YAML syntax error: ";
+    if (!stray.after_quote) {
+      throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
                           " outside a flow collection ([...] or {...}); quote a value that starts with a comma");
     }
-    const unsigned char b = static_cast<unsigned char>(stray);
-    const std::string shown = std::isprint(b) ? "'" + std::string(1, stray) + "'" : "byte " + std::to_string(b);
-    throw ScenarioError(where + shown + " at column " + std::to_string(stray_column) +
+    const unsigned char b = static_cast<unsigned char>(stray.c);
+    const std::string shown = std::isprint(b) ? "'" + std::string(1, stray.c) + "'" : "byte " + std::to_string(b);
+    throw ScenarioError(where + shown + " at column " + std::to_string(stray.column) +
                         " after a quoted scalar; outside [...] and {...} only ':' or a comment may follow one on its line");
   }
   std::vector<YAML::Node> docs;

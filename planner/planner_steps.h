@@ -103,19 +103,20 @@ bool initialGuess(const PlannerContext& c, const DcDecomposition& dc, const Path
                   const std::vector<double>& tau, const Reference& ref, Guess* guess, InitialGuess* out,
                   PlanResult* res);
 
-/// The DC pair of each step, remade only when its E_k changes (tau is fixed within an outer iteration).
-/// What setUpTube keeps between the inner iterations of one outer iteration, where E and tau stay fixed
-/// (unless loop.update_energy): the DC pairs and the alpha intervals of the alpha_e bound.
+/// What setUpTube keeps between the inner iterations of one outer iteration, where tau stays fixed and E
+/// too unless loop.update_energy: each step's DC pair, remade only when its E_k changes, and the alpha
+/// interval of the alpha_e bound, found again only when E_k or tau_k changes or the guess's alpha leaves it.
 struct TubeSetUpCache {
   std::vector<DcPair> pairs;   // (N)
   std::vector<double> energy;  // (N) the E_k each pair was made for; -1: none yet
-  // (N) each) the interval alphaBounds found, for the E_k and tau_k it was found at (-1: none). A guess
-  // whose alpha lies inside it would walk the same interval out again, at ~100 evaluations per step
+  // (N each) the interval alphaBounds found, and the E_k and tau_k it was found at (-1: none). Walking it
+  // out again from another alpha inside it (~100 evaluations a step) ends at the same edges, up to the
+  // bisection's rounding and to structure finer than the walk's 0.25 deg step, which it resolves neither way
   std::vector<double> alpha_lo, alpha_hi, alpha_energy, alpha_tau;
 };
 
-/// A cache for the first set-up of an outer iteration: the trim's alpha intervals, which alphaBounds would
-/// walk out again from any alpha inside them at the same E and tau (empty if `ig` has no n steps).
+/// A cache for the first set-up of an outer iteration, holding the trim's alpha intervals and the E and tau
+/// they were found at (empty if `ig` has no n steps).
 TubeSetUpCache tubeSetUpCache(const InitialGuess& ig, size_t n);
 
 /// The parts of P2 that stay fixed over one outer iteration, with the trim's alpha bounds.

@@ -531,14 +531,19 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     // slack reset: an inequality row's slack is only an auxiliary, so where g(x) itself lies inside the
     // row's bounds and no nearer to them than slack_reset times the slack's own distance, the slack moves
     // to g(x) and the row's residual vanishes. On P2 the residual of inactive rows (36)-(37), kept up by
-    // the rows' curvature along long damped steps, otherwise outlived the complementarity by ~10 iterations
+    // the rows' curvature along long damped steps, otherwise outlived the complementarity by ~10 iterations.
+    // Not where the complementarity product would rise above both its old value and 10 mu: an active row
+    // that g(x) left by curvature would undo the barrier's progress
     if (s_.slack_reset > 0 && !s_.nonconvex && it > 0) {
-      const double kr = s_.slack_reset;
+      const double kr = s_.slack_reset, cap = 10 * mu;
       for (int r = 0; r < m; ++r) {
-        if (w.eq[r]) continue;
+        if (w.eq[r] || (!w.has_gl[r] && !w.has_gu[r])) continue;
         const double g = w.g[r];
         const double dl = w.has_gl[r] ? g - w.gl[r] : 0, du = w.has_gu[r] ? w.gu[r] - g : 0;
-        if ((w.has_gl[r] && !(dl >= kr * w.ssl[r])) || (w.has_gu[r] && !(du >= kr * w.ssu[r]))) continue;
+        if ((w.has_gl[r] && !(dl >= kr * w.ssl[r] && w.vl[r] * dl <= std::max(cap, w.vl[r] * w.ssl[r]))) ||
+            (w.has_gu[r] && !(du >= kr * w.ssu[r] && w.vu[r] * du <= std::max(cap, w.vu[r] * w.ssu[r])))) {
+          continue;
+        }
         w.s[r] = g;
         if (w.has_gl[r]) w.ssl[r] = dl;
         if (w.has_gu[r]) w.ssu[r] = du;

@@ -8,6 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-40}"
+case "$seconds" in
+  ''|*[!0-9]*) echo "fuzz.sh: FUZZ_SECONDS must be a whole number of seconds, got '$seconds'" >&2; exit 2 ;;
+esac
 bash scripts/install-deps.sh
 if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' build-asan/CMakeCache.txt; then
   rm -rf build-asan  # configured by an older preset (another generator or compiler)
@@ -43,10 +46,16 @@ for target in $targets; do
   # unsaved. Without allocation stacks it takes seconds; ASan's reports then lack the allocation and free
   # stacks, which the saved input gives back when replayed by fuzz_regression_tests under the sanitizers.
   # The outer timeout bounds whatever else a report may do.
-  if ! ASAN_OPTIONS="malloc_context_size=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
-      timeout --kill-after=10 "$((seconds + 180))" "build-asan/bin/fuzz_$target" -max_total_time="$seconds" \
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="tests/fuzz/$target.dict" \
-      -artifact_prefix="$work/artifacts/$target-" "$work/corpus_$target" >"$log" 2>&1; then
+  rc=0
+  ASAN_OPTIONS="malloc_context_size=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" \
+    timeout --kill-after=10 "$((seconds + 180))" "build-asan/bin/fuzz_$target" -max_total_time="$seconds" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="tests/fuzz/$target.dict" \
+    -artifact_prefix="$work/artifacts/$target-" "$work/corpus_$target" >"$log" 2>&1 || rc=$?
+  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
+    status=1
+    echo "fuzz_$target: KILLED by the outer timeout after $((seconds + 180)) s, probably inside a sanitizer's report; no input was saved (see $log):"
+    grep -E "ERROR|fuzz_$target:|SUMMARY" "$log" | head -20 || true
+  elif [ "$rc" -ne 0 ]; then
     status=1
     echo "fuzz_$target: FOUND A PROBLEM (see $log; the input is in $work/artifacts/):"
     grep -E "ERROR|fuzz_$target:|SUMMARY|Test unit written" "$log" | head -20 || true

@@ -155,7 +155,10 @@ TEST(Scenario, PathThatDoublesBackIsReported) {
 TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
   for (const char* text : {",ame: nan\naircraft: ../models/vahana.xml\n", "name: t\n- a\n,\n", "name: &x ,\n",
                            "# c\n  ,name: t\n", "---\n,\n", "!,an\ncriaa.,/e.f}\n", "name: !t,x\n", "*a,\n",
-                           "'',\n", "'x' , 1\n", "\"x\",\n", "&a 'x',\n", "!t 'x' ,\n", "'x\n y',\n"}) {
+                           "'',\n", "'x' , 1\n", "\"x\",\n", "&a 'x',\n", "!t 'x' ,\n", "'x\n y',\n",
+                           // a line that ends with a quoted scalar does not continue a plain scalar on the next
+                           "'x'\n  ,\n", "\"x\"\n  ,\n", "&a 'x'\n  ,\n", "--- 'x'\n  ,\n", "'x' # c\n  ,\n",
+                           "'x\n  y'\n  ,\n"}) {
     const std::string e = errorOf(text);
     EXPECT_NE(e.find("YAML syntax error: ',' at column"), std::string::npos) << text << ": " << e;
     EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
@@ -163,19 +166,26 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
   EXPECT_NE(errorOf("name: t\n- a\n  ,\n- b\n,\n").find(":5: YAML syntax error: ',' at column 1"), std::string::npos);
   // after a quoted scalar outside a flow collection only ':' or a comment may follow ("'' '''',", found
   // by the fuzzer, made yaml-cpp allocate without end as "'',"); the second quoted scalar is reported
-  for (const char* text : {"'' '''',\n", "'x' 'y'\n", "name: 'x' y\n", "\"a\" - b\n"}) {
+  for (const char* text : {"'' '''',\n", "'x' 'y'\n", "name: 'x' y\n", "\"a\" - b\n", "'x'\r\n  'y',\r\n"}) {
     const std::string e = errorOf(text);
     EXPECT_NE(e.find("after a quoted scalar; outside [...] and {...} only ':' or a comment may follow"), std::string::npos)
         << text << ": " << e;
   }
   EXPECT_NE(errorOf("name: 'x' y\n").find(":1: YAML syntax error: 'y' at column 11"), std::string::npos);
+  // control characters ("\0,", found by the fuzzer, also made yaml-cpp allocate without end)
+  EXPECT_NE(errorOf(std::string("\0,", 2)).find(":1: YAML syntax error: control character (byte 0) at column 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: t\n  \x1b[0m\n").find(":2: YAML syntax error: control character (byte 27) at column 3"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: t\x7f\n").find("control character (byte 127)"), std::string::npos);
   // commas inside plain, quoted, flow and block scalars, comments, and a continued plain scalar
   const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
   EXPECT_FALSE(sc.name.empty());
   for (const char* text : {"name: a, b\n", "name: 'x,\n  ,y'\n", "name: \"x\n,y\"\n", "name: a\n  ,b\n",
                            "name: |\n  ,x\n", "name: !!str a,b\n",
                            "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n", "name: 'x' # ,\n",
-                           "'name': t\n", "\"name\" : t\n"}) {
+                           "'name': t\n", "\"name\" : t\n", "name: 'x'\r\n", "name: 'x' \r\n# c\r\n",
+                           "name: [pilot's, test]\ndescription: 'see ]'\n", "name: {\"a\":\"b\", 'c': d}\n"}) {
     const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
     EXPECT_EQ(e.find("outside a flow collection"), std::string::npos) << text << ": " << e;
   }

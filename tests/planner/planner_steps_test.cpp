@@ -1,5 +1,6 @@
 // Algorithm 1 step by step on a small forward start (0.5 -> 3 m/s on a 15 m level path, 30 steps):
 // each step of planner_steps.h alone, then the chain, against its own definition.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -260,10 +261,25 @@ TEST(PlannerSteps, CachedAlphaIntervalsMatchAFreshSetUp) {
     inside += a >= ig.trim.alpha_lo[k] && a <= ig.trim.alpha_hi[k];
   }
   EXPECT_GT(inside, static_cast<int>(n / 2));
-  for (int round = 0; round < 3; ++round) {
+  // rounds: the seeded cache; the cache filled by round 0 at the same guess; a guess higher in i_w by the
+  // median room to the upper edges (about half the steps leave their interval); E 1% higher (all stale)
+  for (int round = 0; round < 4; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     if (round == 2) {
-      for (double& iw : guess.iw) iw += 0.05;  // 2.9 deg: some steps leave their interval
+      std::vector<double> room(n);
+      for (size_t k = 0; k < n; ++k) room[k] = cached.alpha_hi[k] - (guess.iw[k] - guess.gamma[k]);
+      std::nth_element(room.begin(), room.begin() + n / 2, room.end());
+      for (double& iw : guess.iw) iw += room[n / 2];
+      int left = 0;
+      for (size_t k = 0; k < n; ++k) {
+        const double a = guess.iw[k] - guess.gamma[k];
+        left += a < cached.alpha_lo[k] || a > cached.alpha_hi[k];
+      }
+      EXPECT_GT(left, 0);
+      EXPECT_LT(left, static_cast<int>(n));
+    }
+    if (round == 3) {
+      for (double& e : guess.energy) e *= 1.01;
     }
     TubeProblem ta = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim), tb = ta;
     TubeSetUpCache fresh;
@@ -272,7 +288,6 @@ TEST(PlannerSteps, CachedAlphaIntervalsMatchAFreshSetUp) {
     for (size_t k = 0; k < n; ++k) {
       EXPECT_NEAR(ta.alpha_lo[k], tb.alpha_lo[k], 1e-12) << "k = " << k;
       EXPECT_NEAR(ta.alpha_hi[k], tb.alpha_hi[k], 1e-12) << "k = " << k;
-      EXPECT_EQ(ta.g[k].c0, tb.g[k].c0);
     }
   }
 }

@@ -25,6 +25,8 @@
 #include "sim/aircraft_loader.h"
 #include "tests/support/meshed_scenario.h"
 #include "planner/structured_ipm.h"
+#include "planner/tnlp_stage_program.h"
+#include "planner/tube_nlp.h"
 
 namespace tiltwing {
 namespace {
@@ -722,6 +724,53 @@ TEST(StructuredIpm, TwoGlobalsInTheCornerAndAnInequalityRowMatchADenseSolve) {
         }
       }
     }
+  }
+}
+
+// the slack reset moves only auxiliary slacks: on the first P2 program of the practical and the paper's
+// forward transition (100 uniform steps) the optimum is the same with and without it, in fewer iterations
+TEST(StructuredIpm, SlackResetKeepsTheOptimumInFewerIterations) {
+  for (const char* name : {"forward.yaml", "paper_forward.yaml"}) {
+    SCOPED_TRACE(name);
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &ms))
+        << ms.res.diagnosis;
+    const PlannerContext c = ms.context();
+    const Reference ref{ms.p1.ps.gamma, ms.p1.ps.gamma_rate};
+    Guess guess;
+    guess.energy = ms.p1.p1.energy;
+    InitialGuess ig;
+    ASSERT_TRUE(initialGuess(c, *ms.dc, ms.p1.ps, ms.p1.p1.tau, ref, &guess, &ig, &ms.res)) << ms.res.diagnosis;
+    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim);
+    TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
+    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+    Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
+    const int nv = nlp->numVars(), nr = nlp->numRows();
+    std::vector<int> vs(nv), vl(nv), rs(nr);
+    for (int i = 0; i < nv; ++i) {
+      vs[i] = i / TubeNlp::kVarsPerStep;
+      vl[i] = i % TubeNlp::kVarsPerStep;
+    }
+    for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
+    TnlpStageProgram prog(*nlp, nr / TubeNlp::kRowsPerStep + 1, vs, vl, rs);
+    StructuredIpmResult out[2];
+    IpmPoint pt[2];
+    for (int reset = 0; reset < 2; ++reset) {
+      StructuredIpmSettings st;
+      st.tol = 1e-10;
+      st.slack_reset = reset == 0 ? 0.9 : 0.0;
+      StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(st);
+      std::string err;
+      ASSERT_TRUE(ipm.setup(prog, &err)) << err;
+      out[reset] = ipm.solve(prog, &pt[reset], false);
+      ASSERT_EQ(out[reset].status, SolveStatus::Solved) << out[reset].message;
+    }
+    EXPECT_NEAR(out[0].objective, out[1].objective, 1e-8 * std::fabs(out[1].objective));
+    for (int k = 0; k + 1 < static_cast<int>(tp.delta.size()); ++k) {
+      EXPECT_NEAR(pt[0].x[TubeNlp::kVarsPerStep * k], pt[1].x[TubeNlp::kVarsPerStep * k], 1e-5 * kDeg) << "i_w, k = " << k;
+    }
+    EXPECT_LT(out[0].iterations, out[1].iterations);
+    std::printf("%s: %d iterations with the slack reset, %d without\n", name, out[0].iterations, out[1].iterations);
   }
 }
 
