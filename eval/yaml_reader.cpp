@@ -306,14 +306,19 @@ bool blankAt(const std::string& line, size_t i) { return i >= line.size() || lin
 
 // yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
 // block-level token starts (",a: b", "- a\n,", "&x ,") or after a quoted scalar outside a flow
-// collection ("'x',", "'' '''',", "'x'\n  ,"). Such text is a syntax error in YAML anyway: at block
-// level only ':' or a comment may follow a quoted scalar on its line. So the text is scanned for it
-// first; quoted scalars, comments, flow collections, block scalars (| >) and plain scalars continued on
-// a more indented line are skipped. Returns false with the first such token in `found`.
+// collection ("'x',", "'' '''',", "'x'\n  ,"), and after a tag with a non-ASCII character followed by
+// an explicit key ("!\xff\n? "). Such text is a syntax error in YAML anyway: at block level only ':' or
+// a comment may follow a quoted scalar on its line, and a tag holds URI characters (ASCII) only. A
+// block-level explicit key ('? ') is valid YAML but loops yaml-cpp after a root scalar with a tag or
+// anchor ("!x a\n? "); a scenario's keys are plain names, so it is refused too. The text is scanned for
+// these first; quoted scalars, comments, flow collections, block scalars (| >) and
+// plain scalars continued on a more indented line are skipped. Returns false with the first such token
+// in `found`.
 struct StrayToken {
+  enum Kind { Comma, AfterQuote, TagCharacter, ExplicitKey };
   int line = 0, column = 0;  // 1-based
   char c = 0;
-  bool after_quote = false;  // it follows a quoted scalar on the same line
+  Kind kind = Comma;
 };
 
 bool findStrayToken(const std::string& text, StrayToken* found) {
@@ -337,11 +342,11 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
     }
     bool token_start = !(plain_open && indent > 0 && depth == 0 && quote == 0);
     if (blank) continue;
-    auto stray = [&](size_t i, bool after) {
+    auto stray = [&](size_t i, StrayToken::Kind kind) {
       found->line = l;
       found->column = static_cast<int>(i) + 1;
       found->c = line[i];
-      found->after_quote = after;
+      found->kind = kind;
       return false;
     };
     auto closeQuote = [&]() {
@@ -368,7 +373,7 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
       if (c == ' ' || c == '\t') continue;
       if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
       if (after_quote) {
-        if (c != ':') return stray(i, true);
+        if (c != ':') return stray(i, StrayToken::AfterQuote);
         after_quote = false;  // a quoted key: its value follows
       }
       if (depth > 0) {
@@ -396,13 +401,14 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
         if (c == ':' && blankAt(line, i + 1)) token_start = true;
         continue;
       }
-      if (c == ',') return stray(i, false);
+      if (c == ',') return stray(i, StrayToken::Comma);
       if (c == '[' || c == '{') {
         ++depth;
         flow_start = true;
       } else if (c == '"' || c == '\'') {
         quote = c;
       } else if ((c == '-' || c == '?' || c == ':') && blankAt(line, i + 1)) {
+        if (c == '?') return stray(i, StrayToken::ExplicitKey);
         // an indicator: a token starts after it
       } else if (i == 0 && (line.compare(0, 3, "---") == 0 || line.compare(0, 3, "...") == 0) && blankAt(line, 3)) {
         i += 2;
@@ -412,7 +418,10 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
         if (c == '!' && i + 1 < line.size() && line[i + 1] == '<') {
           while (i + 1 < line.size() && line[i] != '>') ++i;
         } else {
-          while (!blankAt(line, i + 1) && std::strchr(",[]{}", line[i + 1]) == nullptr) ++i;
+          while (!blankAt(line, i + 1) && std::strchr(",[]{}", line[i + 1]) == nullptr) {
+            ++i;
+            if (c == '!' && static_cast<unsigned char>(line[i]) >= 0x80) return stray(i, StrayToken::TagCharacter);
+          }
         }
       } else if (c == '|' || c == '>') {
         block_parent = static_cast<int>(indent);
@@ -450,9 +459,17 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
   StrayToken stray;
   if (!findStrayToken(text, &stray)) {
     const std::string where = file + ":" + std::to_string(stray.line) + ": YAML syntax error: ";
-    if (!stray.after_quote) {
+    if (stray.kind == StrayToken::Comma) {
       throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
                           " outside a flow collection ([...] or {...}); quote a value that starts with a comma");
+    }
+    if (stray.kind == StrayToken::ExplicitKey) {
+      throw ScenarioError(where + "an explicit key ('? ') at column " + std::to_string(stray.column) +
+                          "; scenario keys are plain names: write 'key: value'");
+    }
+    if (stray.kind == StrayToken::TagCharacter) {
+      throw ScenarioError(where + "a non-ASCII byte in the tag ('!...') at column " + std::to_string(stray.column) +
+                          "; a tag holds URI characters only (ASCII, others %-escaped)");
     }
     const unsigned char b = static_cast<unsigned char>(stray.c);
     const std::string shown = std::isprint(b) ? "'" + std::string(1, stray.c) + "'" : "byte " + std::to_string(b);

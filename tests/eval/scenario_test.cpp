@@ -178,6 +178,23 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
   EXPECT_NE(errorOf("name: t\n  \x1b[0m\n").find(":2: YAML syntax error: control character (byte 27) at column 3"),
             std::string::npos);
   EXPECT_NE(errorOf("name: t\x7f\n").find("control character (byte 127)"), std::string::npos);
+  // a tag with a non-ASCII byte, then an explicit key ("!\xff\n?\t", found by the fuzzer, also endless)
+  for (const char* text : {"!\xff\n?\t\n", "!\xc3\xa9 a\n? \n", "name: !t\xc3\xa9 x\n"}) {
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("a non-ASCII byte in the tag ('!...')"), std::string::npos) << text << ": " << e;
+  }
+  // a block-level explicit key after a root scalar with a tag or anchor ("!\ta\n?\t", found by the fuzzer;
+  // "!x a\n? " and "&x a\n? " too) looped yaml-cpp: explicit keys are refused, in flow ones too are none
+  for (const char* text : {"!\ta\n?\t\n", "!x a\n? \n", "&x a\n? b\n", "? name\n: t\n", "name: t\n?\n"}) {
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("an explicit key ('? ') at column 1"), std::string::npos) << text << ": " << e;
+  }
+  EXPECT_EQ(errorOf(base() + "description: why? because\n").find("explicit key"), std::string::npos);
+  // non-ASCII text elsewhere stays what it was: anchors, plain and quoted scalars
+  for (const char* text : {"name: caf\xc3\xa9\n", "name: 'caf\xc3\xa9'\n", "name: &caf\xc3\xa9 x\n"}) {
+    const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
+    EXPECT_EQ(e.find("YAML syntax error"), std::string::npos) << text << ": " << e;
+  }
   // commas inside plain, quoted, flow and block scalars, comments, and a continued plain scalar
   const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
   EXPECT_FALSE(sc.name.empty());
