@@ -47,11 +47,10 @@ int main(int argc, char** argv) {
   const DcDecomposition* dc = ms.dc.get();
   const MeshedP1& m = ms.p1;
   PlanResult& res = ms.res;
-  const Reference ref{m.ps.gamma, m.ps.gamma_rate};
+  const Reference ref = meshedReference(ms);
   Guess guess;
-  guess.energy = m.p1.energy;
   InitialGuess ig;
-  if (!initialGuess(c, *dc, m.ps, m.p1.tau, ref, &guess, &ig, &res)) {
+  if (!meshedInitialGuess(&ms, &guess, &ig)) {
     std::printf("initial guess failed: %s\n", res.diagnosis.c_str());
     return 1;
   }
@@ -100,14 +99,7 @@ int main(int argc, char** argv) {
   // where the structured solver's time goes: the first program, cold, through the same TNLP adapter
   TubeSettings ts = s.tube;
   Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(params, first, ts, nullptr);
-  const int nv = nlp->numVars(), nr = nlp->numRows();
-  std::vector<int> vs(nv), vl(nv), rs(nr);
-  for (int i = 0; i < nv; ++i) {
-    vs[i] = i / TubeNlp::kVarsPerStep;
-    vl[i] = i % TubeNlp::kVarsPerStep;
-  }
-  for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
-  TnlpStageProgram prog(*nlp, nr / TubeNlp::kRowsPerStep + 1, vs, vl, rs);
+  TnlpStageProgram prog = tubeStageProgram(*nlp);
   StructuredIpmSettings is;
   is.max_iter = ts.max_iter;
   is.tol = ts.structured_tol;

@@ -5,6 +5,7 @@
 
 #include <IpTNLP.hpp>
 
+#include "planner/tnlp_stage_program.h"
 #include "planner/tube_program.h"
 
 namespace tiltwing {
@@ -87,5 +88,9 @@ class TubeNlp : public Ipopt::TNLP {
  public:
   const std::vector<double>& rows() const { return g_; }
 };
+
+/// The structured solver's view of `nlp` (which must outlive it): step k's variables and rows are stage k,
+/// the last point's four variables a stage of their own.
+TnlpStageProgram tubeStageProgram(TubeNlp& nlp);
 
 }  // namespace tiltwing

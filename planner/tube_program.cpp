@@ -394,14 +394,7 @@ bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool
 bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWarmStart* warm, TubeSolution* sol,
                      std::vector<double>* x, std::vector<double>* rows, std::string* msg) {
   const int nv = nlp.numVars(), nr = nlp.numRows();
-  const int steps = nr / TubeNlp::kRowsPerStep;
-  std::vector<int> vs(nv), vl(nv), rs(nr);
-  for (int i = 0; i < nv; ++i) {
-    vs[i] = i / TubeNlp::kVarsPerStep;
-    vl[i] = i % TubeNlp::kVarsPerStep;
-  }
-  for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
-  TnlpStageProgram prog(nlp, steps + 1, std::move(vs), std::move(vl), std::move(rs));
+  TnlpStageProgram prog = tubeStageProgram(nlp);
   StructuredIpmSettings is;
   is.max_iter = s.max_iter;
   is.tol = s.structured_tol;
@@ -553,6 +546,17 @@ void tightTube(const AircraftParams& p, const TubeProblem& prob, const std::vect
     (*gamma_lo)[k + 1] = std::min(lowerTerm(prob.g[k], prob.h[k], c, mg, prob.gamma_guess[k], vl, iw[k]).val,
                                   lowerTerm(prob.g[k], prob.h[k], c, mg, prob.gamma_guess[k], vu, iw[k]).val);
   }
+}
+
+TnlpStageProgram tubeStageProgram(TubeNlp& nlp) {
+  const int nv = nlp.numVars(), nr = nlp.numRows();
+  std::vector<int> vs(nv), vl(nv), rs(nr);
+  for (int i = 0; i < nv; ++i) {
+    vs[i] = i / TubeNlp::kVarsPerStep;
+    vl[i] = i % TubeNlp::kVarsPerStep;
+  }
+  for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
+  return TnlpStageProgram(nlp, nr / TubeNlp::kRowsPerStep + 1, std::move(vs), std::move(vl), std::move(rs));
 }
 
 }  // namespace tiltwing

@@ -247,11 +247,10 @@ TEST(PlannerSteps, CachedAlphaIntervalsMatchAFreshSetUp) {
   ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/forward.yaml"), 100, &ms))
       << ms.res.diagnosis;
   const PlannerContext c = ms.context();
-  const Reference ref{ms.p1.ps.gamma, ms.p1.ps.gamma_rate};
+  const Reference ref = meshedReference(ms);
   Guess guess;
-  guess.energy = ms.p1.p1.energy;
   InitialGuess ig;
-  ASSERT_TRUE(initialGuess(c, *ms.dc, ms.p1.ps, ms.p1.p1.tau, ref, &guess, &ig, &ms.res)) << ms.res.diagnosis;
+  ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
   const size_t n = ms.p1.ps.delta.size();
   TubeSetUpCache cached = tubeSetUpCache(ig, n);
   ASSERT_EQ(cached.alpha_lo.size(), n);

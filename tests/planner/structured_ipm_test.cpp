@@ -736,23 +736,14 @@ TEST(StructuredIpm, SlackResetKeepsTheOptimumInFewerIterations) {
     ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &ms))
         << ms.res.diagnosis;
     const PlannerContext c = ms.context();
-    const Reference ref{ms.p1.ps.gamma, ms.p1.ps.gamma_rate};
     Guess guess;
-    guess.energy = ms.p1.p1.energy;
     InitialGuess ig;
-    ASSERT_TRUE(initialGuess(c, *ms.dc, ms.p1.ps, ms.p1.p1.tau, ref, &guess, &ig, &ms.res)) << ms.res.diagnosis;
-    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim);
+    ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
+    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, meshedReference(ms), ig.trim);
     TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
     setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
     Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
-    const int nv = nlp->numVars(), nr = nlp->numRows();
-    std::vector<int> vs(nv), vl(nv), rs(nr);
-    for (int i = 0; i < nv; ++i) {
-      vs[i] = i / TubeNlp::kVarsPerStep;
-      vl[i] = i % TubeNlp::kVarsPerStep;
-    }
-    for (int r = 0; r < nr; ++r) rs[r] = r / TubeNlp::kRowsPerStep;
-    TnlpStageProgram prog(*nlp, nr / TubeNlp::kRowsPerStep + 1, vs, vl, rs);
+    TnlpStageProgram prog = tubeStageProgram(*nlp);
     StructuredIpmResult out[2];
     IpmPoint pt[2];
     for (int reset = 0; reset < 2; ++reset) {

@@ -18,4 +18,9 @@ bool meshScenario(const Scenario& sc, long steps, MeshedScenario* out) {
   return out->dc && solveP1OnGradedMesh(c, *out->path, *out->dc, n, &out->p1, &out->res);
 }
 
+bool meshedInitialGuess(MeshedScenario* ms, Guess* guess, InitialGuess* ig) {
+  guess->energy = ms->p1.p1.energy;
+  return initialGuess(ms->context(), *ms->dc, ms->p1.ps, ms->p1.p1.tau, meshedReference(*ms), guess, ig, &ms->res);
+}
+
 }  // namespace tiltwing

@@ -27,4 +27,11 @@ struct MeshedScenario {
 /// Meshes `sc` at `steps` uniform steps and solves P1 there; false (see out->res.diagnosis) if unusable.
 bool meshScenario(const Scenario& sc, long steps, MeshedScenario* out);
 
+/// Algorithm 1's initial guess on `ms` around P1's path angle (its reference); false (see
+/// ms->res.diagnosis) if a step has no alpha within the bounds.
+bool meshedInitialGuess(MeshedScenario* ms, Guess* guess, InitialGuess* ig);
+
+/// The reference path angle of `ms`: P1's, as Algorithm 1's first outer iteration flies it.
+inline Reference meshedReference(const MeshedScenario& ms) { return {ms.p1.ps.gamma, ms.p1.ps.gamma_rate}; }
+
 }  // namespace tiltwing
