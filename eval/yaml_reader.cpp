@@ -333,6 +333,7 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
   for (int l = 1; std::getline(in, line); ++l) {
     if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF line ends
     bool after_quote = false;  // a quoted scalar at block level has closed on this line
+    bool commented = false;    // the line ends in a comment, which ends a plain scalar too
     size_t indent = 0;
     while (indent < line.size() && line[indent] == ' ') ++indent;
     const bool blank = indent == line.size();
@@ -371,7 +372,10 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
         continue;
       }
       if (c == ' ' || c == '\t') continue;
-      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
+      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+        commented = true;
+        break;
+      }
       if (after_quote) {
         if (c != ':') return stray(i, StrayToken::AfterQuote);
         after_quote = false;  // a quoted key: its value follows
@@ -432,8 +436,9 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
         token_start = false;  // a plain scalar
       }
     }
-    // a line that ended with a quoted scalar ended no plain scalar: the next line starts a token
-    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0 && !after_quote;
+    // a line that ended with a quoted scalar or a comment leaves no plain scalar open: the next line
+    // starts a token ("a #" then an indented ',' looped yaml-cpp too)
+    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0 && !after_quote && !commented;
   }
   return true;
 }

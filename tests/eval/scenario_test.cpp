@@ -158,7 +158,9 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
                            "'',\n", "'x' , 1\n", "\"x\",\n", "&a 'x',\n", "!t 'x' ,\n", "'x\n y',\n",
                            // a line that ends with a quoted scalar does not continue a plain scalar on the next
                            "'x'\n  ,\n", "\"x\"\n  ,\n", "&a 'x'\n  ,\n", "--- 'x'\n  ,\n", "'x' # c\n  ,\n",
-                           "'x\n  y'\n  ,\n"}) {
+                           "'x\n  y'\n  ,\n",
+                           // nor one that ends in a comment ("\xdf #\n ,", found by the fuzzer)
+                           "a #\n ,\n", "\xdf #\n ,\n", "a # c, d\n  ,\n"}) {
     const std::string e = errorOf(text);
     EXPECT_NE(e.find("YAML syntax error: ',' at column"), std::string::npos) << text << ": " << e;
     EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
