@@ -315,7 +315,7 @@ bool blankAt(const std::string& line, size_t i) { return i >= line.size() || lin
 // plain scalars continued on a more indented line are skipped. Returns false with the first such token
 // in `found`.
 struct StrayToken {
-  enum Kind { Comma, AfterQuote, TagCharacter, ExplicitKey };
+  enum Kind { Comma, AfterQuote, TagCharacter, ExplicitKey, CommaAfterComment };
   int line = 0, column = 0;  // 1-based
   char c = 0;
   Kind kind = Comma;
@@ -328,6 +328,7 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
   char quote = 0;            // inside a quoted scalar (which may span lines)
   int block_parent = -1;     // inside a block scalar: its lines are indented deeper than this
   bool plain_open = false;   // the previous line ended inside a plain scalar
+  bool after_comment = false;  // the previous non-blank line ended in a comment
   bool flow_start = false;   // inside [ ] or { }: a token may start here (a quote opens only there)
   bool flow_quoted = false;  // inside [ ] or { }: a quoted scalar has just closed (JSON-like "a":b)
   for (int l = 1; std::getline(in, line); ++l) {
@@ -343,6 +344,15 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
     }
     bool token_start = !(plain_open && indent > 0 && depth == 0 && quote == 0);
     if (blank) continue;
+    // a ',' that opens the line after a comment: yaml-cpp may see the line above as a plain scalar where
+    // this scan sees a flow collection ("l\n[ #\n,", found by the fuzzer, looped); refused at any depth
+    if (after_comment && quote == 0 && line[indent] == ',') {
+      found->line = l;
+      found->column = static_cast<int>(indent) + 1;
+      found->c = ',';
+      found->kind = StrayToken::CommaAfterComment;
+      return false;
+    }
     auto stray = [&](size_t i, StrayToken::Kind kind) {
       found->line = l;
       found->column = static_cast<int>(i) + 1;
@@ -439,6 +449,7 @@ bool findStrayToken(const std::string& text, StrayToken* found) {
     // a line that ended with a quoted scalar or a comment leaves no plain scalar open: the next line
     // starts a token ("a #" then an indented ',' looped yaml-cpp too)
     plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0 && !after_quote && !commented;
+    after_comment = commented;
   }
   return true;
 }
@@ -467,6 +478,10 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
     if (stray.kind == StrayToken::Comma) {
       throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
                           " outside a flow collection ([...] or {...}); quote a value that starts with a comma");
+    }
+    if (stray.kind == StrayToken::CommaAfterComment) {
+      throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
+                          " opens the line after a comment; put the comma before the comment");
     }
     if (stray.kind == StrayToken::ExplicitKey) {
       throw ScenarioError(where + "an explicit key ('? ') at column " + std::to_string(stray.column) +

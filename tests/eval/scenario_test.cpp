@@ -192,6 +192,13 @@ TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
     EXPECT_NE(e.find("an explicit key ('? ') at column 1"), std::string::npos) << text << ": " << e;
   }
   EXPECT_EQ(errorOf(base() + "description: why? because\n").find("explicit key"), std::string::npos);
+  // a ',' that opens the line after a comment ("l\n[ #\n,", found by the fuzzer, looped yaml-cpp)
+  for (const char* text : {"l\n[ #\n,\n", "name: [1 # one\n  , 2]\n", "a #\n\n,\n"}) {
+    const std::string e = errorOf(text);
+    EXPECT_NE(e.find("opens the line after a comment; put the comma before the comment"), std::string::npos)
+        << text << ": " << e;
+  }
+  EXPECT_EQ(errorOf(base() + "# a comment\nname: [1, # one\n  2]\n").find("YAML syntax error"), std::string::npos);
   // non-ASCII text elsewhere stays what it was: anchors, plain and quoted scalars
   for (const char* text : {"name: caf\xc3\xa9\n", "name: 'caf\xc3\xa9'\n", "name: &caf\xc3\xa9 x\n"}) {
     const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
