@@ -474,27 +474,29 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
   }
   StrayToken stray;
   if (!findStrayToken(text, &stray)) {
-    const std::string where = file + ":" + std::to_string(stray.line) + ": YAML syntax error: ";
-    if (stray.kind == StrayToken::Comma) {
-      throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
-                          " outside a flow collection ([...] or {...}); quote a value that starts with a comma");
+    const std::string col = " at column " + std::to_string(stray.column);
+    std::string what;
+    switch (stray.kind) {
+      case StrayToken::Comma:
+        what = "','" + col + " outside a flow collection ([...] or {...}); quote a value that starts with a comma";
+        break;
+      case StrayToken::CommaAfterComment:
+        what = "','" + col + " opens the line after a comment; put the comma before the comment";
+        break;
+      case StrayToken::ExplicitKey:
+        what = "an explicit key ('? ')" + col + "; scenario keys are plain names: write 'key: value'";
+        break;
+      case StrayToken::TagCharacter:
+        what = "a non-ASCII byte in the tag ('!...')" + col + "; a tag holds URI characters only (ASCII, others %-escaped)";
+        break;
+      case StrayToken::AfterQuote: {
+        const unsigned char b = static_cast<unsigned char>(stray.c);
+        what = (std::isprint(b) ? "'" + std::string(1, stray.c) + "'" : "byte " + std::to_string(b)) + col +
+               " after a quoted scalar; outside [...] and {...} only ':' or a comment may follow one on its line";
+        break;
+      }
     }
-    if (stray.kind == StrayToken::CommaAfterComment) {
-      throw ScenarioError(where + "',' at column " + std::to_string(stray.column) +
-                          " opens the line after a comment; put the comma before the comment");
-    }
-    if (stray.kind == StrayToken::ExplicitKey) {
-      throw ScenarioError(where + "an explicit key ('? ') at column " + std::to_string(stray.column) +
-                          "; scenario keys are plain names: write 'key: value'");
-    }
-    if (stray.kind == StrayToken::TagCharacter) {
-      throw ScenarioError(where + "a non-ASCII byte in the tag ('!...') at column " + std::to_string(stray.column) +
-                          "; a tag holds URI characters only (ASCII, others %-escaped)");
-    }
-    const unsigned char b = static_cast<unsigned char>(stray.c);
-    const std::string shown = std::isprint(b) ? "'" + std::string(1, stray.c) + "'" : "byte " + std::to_string(b);
-    throw ScenarioError(where + shown + " at column " + std::to_string(stray.column) +
-                        " after a quoted scalar; outside [...] and {...} only ':' or a comment may follow one on its line");
+    throw ScenarioError(file + ":" + std::to_string(stray.line) + ": YAML syntax error: " + what);
   }
   std::vector<YAML::Node> docs;
   try {
