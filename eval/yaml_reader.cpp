@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "common/decimal_number.h"
 #include "common/text_file.h"
@@ -302,163 +304,64 @@ void YamlMap::finish() const {
 
 namespace {
 
-bool blankAt(const std::string& line, size_t i) { return i >= line.size() || line[i] == ' ' || line[i] == '\t'; }
-
-// yaml-cpp 0.7 never returns (it allocates nodes until memory runs out) when a ',' stands where a
-// block-level token starts (",a: b", "- a\n,", "&x ,") or after a quoted scalar outside a flow
-// collection ("'x',", "'' '''',", "'x'\n  ,"), and after a tag with a non-ASCII character followed by
-// an explicit key ("!\xff\n? "). Such text is a syntax error in YAML anyway: at block level only ':' or
-// a comment may follow a quoted scalar on its line, and a tag holds URI characters (ASCII) only. A
-// block-level explicit key ('? ') is valid YAML but loops yaml-cpp after a root scalar with a tag or
-// anchor ("!x a\n? "); a scenario's keys are plain names, so it is refused too. The text is scanned for
-// these first; quoted scalars, comments, flow collections, block scalars (| >) and
-// plain scalars continued on a more indented line are skipped. Returns false with the first such token
-// in `found`.
-struct StrayToken {
-  enum Kind { Comma, AfterQuote, TagCharacter, ExplicitKey, CommaAfterComment };
-  int line = 0, column = 0;  // 1-based
-  char c = 0;
-  Kind kind = Comma;
+// Counts nothing and keeps only where the last document started: the reader walks the documents with
+// it to find how many there are, before yaml-cpp builds the first one.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  YAML::Mark last;  // where the latest document's first token stands
+  void OnDocumentStart(const YAML::Mark& mark) override { last = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
 };
 
-bool findStrayToken(const std::string& text, StrayToken* found) {
-  std::istringstream in(text);
-  std::string line;
-  int depth = 0;             // inside [ ] and { }
-  char quote = 0;            // inside a quoted scalar (which may span lines)
-  int block_parent = -1;     // inside a block scalar: its lines are indented deeper than this
-  bool plain_open = false;   // the previous line ended inside a plain scalar
-  bool after_comment = false;  // the previous non-blank line ended in a comment
-  bool flow_start = false;   // inside [ ] or { }: a token may start here (a quote opens only there)
-  bool flow_quoted = false;  // inside [ ] or { }: a quoted scalar has just closed (JSON-like "a":b)
-  for (int l = 1; std::getline(in, line); ++l) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF line ends
-    bool after_quote = false;  // a quoted scalar at block level has closed on this line
-    bool commented = false;    // the line ends in a comment, which ends a plain scalar too
-    size_t indent = 0;
-    while (indent < line.size() && line[indent] == ' ') ++indent;
-    const bool blank = indent == line.size();
-    if (block_parent >= 0) {
-      if (blank || static_cast<int>(indent) > block_parent) continue;
-      block_parent = -1;
+// What a token that no value can take is, for the message: the reason yaml-cpp stopped there.
+std::string strayTokenReason(char c, int column) {
+  const std::string col = " at column " + std::to_string(column);
+  switch (c) {
+    case ',':
+      return "','" + col + " cannot follow the value before it; a comma separates entries only inside [...] or {...} "
+             "(quote a value that starts with one)";
+    case '?':
+      return "an explicit key ('? ')" + col + " cannot follow the value before it; write 'key: value'";
+    case '\'':
+    case '"':
+      return std::string("a quoted scalar (") + c + ")" + col +
+             " cannot follow the value before it; outside [...] and {...} only ':' or a comment may follow a "
+             "quoted scalar";
+    default: {
+      const unsigned char b = static_cast<unsigned char>(c);
+      return (std::isprint(b) ? "'" + std::string(1, c) + "'" : "byte " + std::to_string(b)) + col +
+             " cannot follow the value before it";
     }
-    bool token_start = !(plain_open && indent > 0 && depth == 0 && quote == 0);
-    if (blank) continue;
-    // a ',' that opens the line after a comment: yaml-cpp may see the line above as a plain scalar where
-    // this scan sees a flow collection ("l\n[ #\n,", found by the fuzzer, looped); refused at any depth
-    if (after_comment && quote == 0 && line[indent] == ',') {
-      found->line = l;
-      found->column = static_cast<int>(indent) + 1;
-      found->c = ',';
-      found->kind = StrayToken::CommaAfterComment;
-      return false;
-    }
-    auto stray = [&](size_t i, StrayToken::Kind kind) {
-      found->line = l;
-      found->column = static_cast<int>(i) + 1;
-      found->c = line[i];
-      found->kind = kind;
-      return false;
-    };
-    auto closeQuote = [&]() {
-      quote = 0;
-      token_start = false;
-      after_quote = depth == 0;
-      flow_quoted = depth > 0;
-      flow_start = false;
-    };
-    for (size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (quote == '\'') {
-        if (c == '\'') {
-          if (i + 1 < line.size() && line[i + 1] == '\'') ++i;
-          else closeQuote();
-        }
-        continue;
-      }
-      if (quote == '"') {
-        if (c == '\\') ++i;
-        else if (c == '"') closeQuote();
-        continue;
-      }
-      if (c == ' ' || c == '\t') continue;
-      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
-        commented = true;
-        break;
-      }
-      if (after_quote) {
-        if (c != ':') return stray(i, StrayToken::AfterQuote);
-        after_quote = false;  // a quoted key: its value follows
-      }
-      if (depth > 0) {
-        const bool quoted_before = flow_quoted;
-        flow_quoted = false;
-        if (c == '[' || c == '{') {
-          ++depth;
-          flow_start = true;
-        } else if (c == ']' || c == '}') {
-          --depth;
-          token_start = true;
-          flow_start = false;
-        } else if (c == ',') {
-          flow_start = true;
-        } else if ((c == ':' || c == '?') && (blankAt(line, i + 1) || (c == ':' && quoted_before))) {
-          flow_start = true;
-        } else if ((c == '"' || c == '\'') && flow_start) {
-          quote = c;
-        } else {
-          flow_start = false;  // inside a plain scalar: a quote here is part of it (pilot's)
-        }
-        continue;
-      }
-      if (!token_start) {
-        if (c == ':' && blankAt(line, i + 1)) token_start = true;
-        continue;
-      }
-      if (c == ',') return stray(i, StrayToken::Comma);
-      if (c == '[' || c == '{') {
-        ++depth;
-        flow_start = true;
-      } else if (c == '"' || c == '\'') {
-        quote = c;
-      } else if ((c == '-' || c == '?' || c == ':') && blankAt(line, i + 1)) {
-        if (c == '?') return stray(i, StrayToken::ExplicitKey);
-        // an indicator: a token starts after it
-      } else if (i == 0 && (line.compare(0, 3, "---") == 0 || line.compare(0, 3, "...") == 0) && blankAt(line, 3)) {
-        i += 2;
-      } else if (c == '&' || c == '!' || c == '*') {
-        // an anchor, tag or alias, after which a token may follow. It ends at a blank or a flow
-        // indicator (a verbatim tag !<...> at its '>'), so a comma right after it is caught
-        if (c == '!' && i + 1 < line.size() && line[i + 1] == '<') {
-          while (i + 1 < line.size() && line[i] != '>') ++i;
-        } else {
-          while (!blankAt(line, i + 1) && std::strchr(",[]{}", line[i + 1]) == nullptr) {
-            ++i;
-            if (c == '!' && static_cast<unsigned char>(line[i]) >= 0x80) return stray(i, StrayToken::TagCharacter);
-          }
-        }
-      } else if (c == '|' || c == '>') {
-        block_parent = static_cast<int>(indent);
-        break;
-      } else if (c == '%' && i == 0) {
-        break;  // a directive
-      } else {
-        token_start = false;  // a plain scalar
-      }
-    }
-    // a line that ended with a quoted scalar or a comment leaves no plain scalar open: the next line
-    // starts a token ("a #" then an indented ',' looped yaml-cpp too)
-    plain_open = depth == 0 && quote == 0 && !token_start && block_parent < 0 && !after_quote && !commented;
-    after_comment = commented;
   }
-  return true;
+}
+
+// Whether the document that yaml-cpp starts at `pos` opens as a YAML document does: at a '---', or after
+// a line '...' that ended the document started at `previous`.
+bool opensDocument(const std::string& text, int previous, int pos) {
+  auto marker = [&](size_t at, const char* m) {
+    if (text.compare(at, 3, m) != 0) return false;
+    return at + 3 >= text.size() || std::strchr(" \t\r\n#", text[at + 3]) != nullptr;
+  };
+  if (pos < 0 || static_cast<size_t>(pos) > text.size()) return false;
+  if (marker(static_cast<size_t>(pos), "---")) return true;
+  for (size_t at = previous < 0 ? 0 : static_cast<size_t>(previous); at < static_cast<size_t>(pos); ++at) {
+    if ((at == 0 || text[at - 1] == '\n') && marker(at, "...")) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 YAML::Node parseYamlText(const std::string& text, const std::string& file) {
   // YAML's character set has no C0 control characters but tab, line feed and carriage return, and no DEL;
-  // yaml-cpp 0.7 skips a NUL where a token starts, so "\0," reached the endless ',' above
+  // yaml-cpp 0.7 skips a NUL where a token starts, so "\0," would read as ","
   int line = 1;
   size_t line_start = 0;
   for (size_t i = 0; i < text.size(); ++i) {
@@ -472,35 +375,30 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
                           "; YAML allows only tab, line feed and carriage return");
     }
   }
-  StrayToken stray;
-  if (!findStrayToken(text, &stray)) {
-    const std::string col = " at column " + std::to_string(stray.column);
-    std::string what;
-    switch (stray.kind) {
-      case StrayToken::Comma:
-        what = "','" + col + " outside a flow collection ([...] or {...}); quote a value that starts with a comma";
-        break;
-      case StrayToken::CommaAfterComment:
-        what = "','" + col + " opens the line after a comment; put the comma before the comment";
-        break;
-      case StrayToken::ExplicitKey:
-        what = "an explicit key ('? ')" + col + "; scenario keys are plain names: write 'key: value'";
-        break;
-      case StrayToken::TagCharacter:
-        what = "a non-ASCII byte in the tag ('!...')" + col + "; a tag holds URI characters only (ASCII, others %-escaped)";
-        break;
-      case StrayToken::AfterQuote: {
-        const unsigned char b = static_cast<unsigned char>(stray.c);
-        what = (std::isprint(b) ? "'" + std::string(1, stray.c) + "'" : "byte " + std::to_string(b)) + col +
-               " after a quoted scalar; outside [...] and {...} only ':' or a comment may follow one on its line";
-        break;
-      }
-    }
-    throw ScenarioError(file + ":" + std::to_string(stray.line) + ": YAML syntax error: " + what);
-  }
-  std::vector<YAML::Node> docs;
+  // yaml-cpp's LoadAll never returns when a token that no value can take follows the first value (a ','
+  // after a scalar, a '? ' after a tagged root scalar, a quoted scalar after another): its document
+  // loop emits an empty document at that token without consuming it, forever, and allocates until memory
+  // runs out. So the documents are walked here first, with a handler that keeps nothing, and the walk
+  // ends at the first document that does not open as YAML's documents do.
+  int documents = 0;
+  YAML::Mark second;  // where the second document starts
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    int previous = -1;  // position of the latest document's start
+    while (parser.HandleNextDocument(starts)) {
+      const YAML::Mark m = starts.last;
+      // a document after the first starts at '---' or after a '...'; yaml-cpp also begins one at any
+      // token that the value before it cannot take ("'x' 'y'"), and at a stuck one over and over
+      if (documents > 0 && (m.pos == previous || !opensDocument(text, previous, m.pos))) {
+        const char c = m.pos >= 0 && m.pos < static_cast<int>(text.size()) ? text[static_cast<size_t>(m.pos)] : ' ';
+        throw ScenarioError(file + ":" + std::to_string(m.line + 1) + ": YAML syntax error: " +
+                            strayTokenReason(c, m.column + 1));
+      }
+      previous = m.pos;
+      if (++documents == 2) second = m;
+    }
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this one is "bad file"
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML nests too deeply (" + std::to_string(e.depth()) +
@@ -508,13 +406,13 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw ScenarioError(file + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) + ": the file holds " +
-                        std::to_string(docs.size()) +
+  if (documents > 1) {
+    throw ScenarioError(file + ":" + std::to_string(second.line + 1) + ": the file holds " + std::to_string(documents) +
                         " YAML documents (separated by '---'); a scenario is one document");
   }
-  return docs.empty() ? YAML::Node() : docs[0];
+  if (documents == 0) return YAML::Node();
+  // the walk above parsed the same text without error, so this one returns
+  return YAML::Load(text);
 }
 
 YAML::Node loadYamlFile(const std::string& file, const std::string& what) {

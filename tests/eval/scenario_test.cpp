@@ -150,70 +150,89 @@ TEST(Scenario, PathThatDoublesBackIsReported) {
   EXPECT_NE(e.find("doubles back"), std::string::npos) << e;
 }
 
-// yaml-cpp 0.7 allocates without end on a ',' where a block-level token starts; the reader refuses
-// it first, and must still accept the commas that YAML allows
-TEST(Scenario, StrayCommaIsASyntaxErrorNotAnEndlessParse) {
-  for (const char* text : {",ame: nan\naircraft: ../models/vahana.xml\n", "name: t\n- a\n,\n", "name: &x ,\n",
-                           "# c\n  ,name: t\n", "---\n,\n", "!,an\ncriaa.,/e.f}\n", "name: !t,x\n", "*a,\n",
-                           "'',\n", "'x' , 1\n", "\"x\",\n", "&a 'x',\n", "!t 'x' ,\n", "'x\n y',\n",
-                           // a line that ends with a quoted scalar does not continue a plain scalar on the next
-                           "'x'\n  ,\n", "\"x\"\n  ,\n", "&a 'x'\n  ,\n", "--- 'x'\n  ,\n", "'x' # c\n  ,\n",
-                           "'x\n  y'\n  ,\n",
-                           // nor one that ends in a comment ("\xdf #\n ,", found by the fuzzer)
-                           "a #\n ,\n", "\xdf #\n ,\n", "a # c, d\n  ,\n"}) {
-    const std::string e = errorOf(text);
-    EXPECT_NE(e.find("YAML syntax error: ',' at column"), std::string::npos) << text << ": " << e;
-    EXPECT_NE(e.find("inline.yaml:"), std::string::npos) << e;
+// yaml-cpp 0.7's LoadAll never returns when a token that no value can take follows the first value: it
+// emits empty documents at that token without end. Each form below made it allocate until memory ran out
+// (most were found by the fuzzer); the reader must name the token, at the line and column that yaml-cpp
+// itself stops at, and must still accept the commas, quotes and keys that YAML allows
+TEST(Scenario, StrayTokenIsASyntaxErrorNotAnEndlessParse) {
+  struct Case {
+    std::string text;
+    const char* where;  // ":line: YAML syntax error: <token> at column <c>"
+  };
+  const std::vector<Case> commas = {
+      {",ame: nan\naircraft: ../models/vahana.xml\n", ":1: YAML syntax error: ',' at column 1"},
+      {"# c\n  ,name: t\n", ":2: YAML syntax error: ',' at column 3"},
+      {"---\n,\n", ":2: YAML syntax error: ',' at column 1"},
+      {"!,an\ncriaa.,/e.f}\n", ":1: YAML syntax error: ',' at column 2"},
+      {"'',\n", ":1: YAML syntax error: ',' at column 3"},
+      {"'x' , 1\n", ":1: YAML syntax error: ',' at column 5"},
+      {"\"x\",\n", ":1: YAML syntax error: ',' at column 4"},
+      {"&a 'x',\n", ":1: YAML syntax error: ',' at column 7"},
+      {"!t 'x' ,\n", ":1: YAML syntax error: ',' at column 8"},
+      {"'x\n y',\n", ":2: YAML syntax error: ',' at column 4"},
+      {"'x'\n  ,\n", ":2: YAML syntax error: ',' at column 3"},
+      {"--- 'x'\n  ,\n", ":2: YAML syntax error: ',' at column 3"},
+      {"'x' # c\n  ,\n", ":2: YAML syntax error: ',' at column 3"},
+      {"'x\n  y'\n  ,\n", ":3: YAML syntax error: ',' at column 3"},
+      {"a #\n ,\n", ":2: YAML syntax error: ',' at column 2"},
+      {"\xdf #\n ,\n", ":2: YAML syntax error: ',' at column 2"},
+      {"a # c, d\n  ,\n", ":2: YAML syntax error: ',' at column 3"},
+      {"l\n[ #\n,\n", ":3: YAML syntax error: ',' at column 1"},
+      {"a #\n\n,\n", ":3: YAML syntax error: ',' at column 1"},
+      {" - m\n ,", ":2: YAML syntax error: ',' at column 2"},
+      {"v\n' #\n,", ":3: YAML syntax error: ',' at column 1"},
+      {"name: t\n---\n,\n", ":3: YAML syntax error: ',' at column 1"},  // stuck in the second document
+  };
+  for (const Case& c : commas) {
+    const std::string e = errorOf(c.text);
+    EXPECT_NE(e.find("inline.yaml" + std::string(c.where)), std::string::npos) << c.text << ": " << e;
+    EXPECT_NE(e.find("a comma separates entries only inside [...] or {...}"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("name: t\n- a\n  ,\n- b\n,\n").find(":5: YAML syntax error: ',' at column 1"), std::string::npos);
-  // after a quoted scalar outside a flow collection only ':' or a comment may follow ("'' '''',", found
-  // by the fuzzer, made yaml-cpp allocate without end as "'',"); the second quoted scalar is reported
-  for (const char* text : {"'' '''',\n", "'x' 'y'\n", "name: 'x' y\n", "\"a\" - b\n", "'x'\r\n  'y',\r\n"}) {
-    const std::string e = errorOf(text);
-    EXPECT_NE(e.find("after a quoted scalar; outside [...] and {...} only ':' or a comment may follow"), std::string::npos)
-        << text << ": " << e;
+  const std::vector<Case> others = {
+      {"'' '''',\n", ":1: YAML syntax error: a quoted scalar (') at column 4"},
+      {"'x' 'y'\n", ":1: YAML syntax error: a quoted scalar (') at column 5"},
+      {"'x'\r\n  \"y\",\r\n", ":2: YAML syntax error: a quoted scalar (\") at column 3"},
+      {"!\xff\n?\t\n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
+      {"!\xc3\xa9 a\n? \n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
+      {"!\ta\n?\t\n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
+      {"&x a\n? b\n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
+  };
+  for (const Case& c : others) {
+    const std::string e = errorOf(c.text);
+    EXPECT_NE(e.find("inline.yaml" + std::string(c.where)), std::string::npos) << c.text << ": " << e;
+    EXPECT_NE(e.find("cannot follow the value before it"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf("name: 'x' y\n").find(":1: YAML syntax error: 'y' at column 11"), std::string::npos);
-  // control characters ("\0,", found by the fuzzer, also made yaml-cpp allocate without end)
+  // yaml-cpp refuses these itself, with its own message and the line
+  for (const Case& c : std::vector<Case>{{"name: t\n- a\n,\n", ":2: YAML syntax error"},
+                                         {"name: &x ,\n", ":1: YAML syntax error"},
+                                         {"name: t\n- a\n  ,\n- b\n,\n", ":2: YAML syntax error"},
+                                         {"name: 'x' y\n", ":1: YAML syntax error"},
+                                         {"\"a\" - b\n", ":1: YAML syntax error"}}) {
+    const std::string e = errorOf(c.text);
+    EXPECT_NE(e.find("inline.yaml" + std::string(c.where)), std::string::npos) << c.text << ": " << e;
+  }
+  // a real second document, after '---' or after '...', is counted, not taken for a stray token
+  EXPECT_NE(errorOf(base() + "...\nname: u\n---\nname: v\n").find("the file holds 3 YAML documents"), std::string::npos);
+  // control characters ("\0,", found by the fuzzer: yaml-cpp skips the NUL)
   EXPECT_NE(errorOf(std::string("\0,", 2)).find(":1: YAML syntax error: control character (byte 0) at column 1"),
             std::string::npos);
   EXPECT_NE(errorOf("name: t\n  \x1b[0m\n").find(":2: YAML syntax error: control character (byte 27) at column 3"),
             std::string::npos);
   EXPECT_NE(errorOf("name: t\x7f\n").find("control character (byte 127)"), std::string::npos);
-  // a tag with a non-ASCII byte, then an explicit key ("!\xff\n?\t", found by the fuzzer, also endless)
-  for (const char* text : {"!\xff\n?\t\n", "!\xc3\xa9 a\n? \n", "name: !t\xc3\xa9 x\n"}) {
-    const std::string e = errorOf(text);
-    EXPECT_NE(e.find("a non-ASCII byte in the tag ('!...')"), std::string::npos) << text << ": " << e;
-  }
-  // a block-level explicit key after a root scalar with a tag or anchor ("!\ta\n?\t", found by the fuzzer;
-  // "!x a\n? " and "&x a\n? " too) looped yaml-cpp: explicit keys are refused, in flow ones too are none
-  for (const char* text : {"!\ta\n?\t\n", "!x a\n? \n", "&x a\n? b\n", "? name\n: t\n", "name: t\n?\n"}) {
-    const std::string e = errorOf(text);
-    EXPECT_NE(e.find("an explicit key ('? ') at column 1"), std::string::npos) << text << ": " << e;
-  }
-  EXPECT_EQ(errorOf(base() + "description: why? because\n").find("explicit key"), std::string::npos);
-  // a ',' that opens the line after a comment ("l\n[ #\n,", found by the fuzzer, looped yaml-cpp)
-  for (const char* text : {"l\n[ #\n,\n", "name: [1 # one\n  , 2]\n", "a #\n\n,\n"}) {
-    const std::string e = errorOf(text);
-    EXPECT_NE(e.find("opens the line after a comment; put the comma before the comment"), std::string::npos)
-        << text << ": " << e;
-  }
-  EXPECT_EQ(errorOf(base() + "# a comment\nname: [1, # one\n  2]\n").find("YAML syntax error"), std::string::npos);
-  // non-ASCII text elsewhere stays what it was: anchors, plain and quoted scalars
-  for (const char* text : {"name: caf\xc3\xa9\n", "name: 'caf\xc3\xa9'\n", "name: &caf\xc3\xa9 x\n"}) {
-    const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
-    EXPECT_EQ(e.find("YAML syntax error"), std::string::npos) << text << ": " << e;
-  }
-  // commas inside plain, quoted, flow and block scalars, comments, and a continued plain scalar
+  // commas, quotes and keys that YAML allows: plain, quoted, flow and block scalars, comments, a continued
+  // plain scalar, a comma-first continuation inside [...] after a comment, quoted and explicit keys, CRLF,
+  // non-ASCII text and 'why?' in a plain scalar
   const Scenario sc = parseScenario(base() + "# a, comment\n", kDir + "inline.yaml");
   EXPECT_FALSE(sc.name.empty());
   for (const char* text : {"name: a, b\n", "name: 'x,\n  ,y'\n", "name: \"x\n,y\"\n", "name: a\n  ,b\n",
-                           "name: |\n  ,x\n", "name: !!str a,b\n",
-                           "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n", "name: 'x' # ,\n",
-                           "'name': t\n", "\"name\" : t\n", "name: 'x'\r\n", "name: 'x' \r\n# c\r\n",
-                           "name: [pilot's, test]\ndescription: 'see ]'\n", "name: {\"a\":\"b\", 'c': d}\n"}) {
+                           "name: |\n  ,x\n", "name: !!str a,b\n", "name: ['a', \"b\"]\n", "name: {a: 'x', b: 1}\n",
+                           "name: 'x' # ,\n", "'name': t\n", "\"name\" : t\n", "name: 'x'\r\n", "name: 'x' \r\n# c\r\n",
+                           "name: [pilot's, test]\ndescription: 'see ]'\n", "name: {\"a\":\"b\", 'c': d}\n",
+                           "name: [1 # one\n  , 2]\n", "? name\n: t\n", "name: caf\xc3\xa9\n", "name: 'caf\xc3\xa9'\n",
+                           "name: &caf\xc3\xa9 x\n", "name: t\ndescription: why? because\n"}) {
     const std::string e = errorOf(std::string(text) + "aircraft: ../models/vahana.xml\n");
-    EXPECT_EQ(e.find("outside a flow collection"), std::string::npos) << text << ": " << e;
+    EXPECT_EQ(e.find("YAML syntax error"), std::string::npos) << text << ": " << e;
+    EXPECT_EQ(e.find("YAML documents"), std::string::npos) << text << ": " << e;
   }
 }
 

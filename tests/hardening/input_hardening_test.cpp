@@ -202,10 +202,10 @@ TEST_F(InputHardening, OversizedFilesAndListsAndSecondDocumentsAreRefused) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_HAS(r.err, "key 'include': 17 included files; at most 16");
 
-  // a second YAML document was silently ignored (line 12 is the '---', 13 the document)
+  // a second YAML document was silently ignored; the message names its '---' (line 12)
   r = run("plan '" + scenario("---\nname: other\n") + "' --out '" + out_ + "'");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_HAS(r.err, "scenario.yaml:13: the file holds 2 YAML documents (separated by '---'); a scenario is one");
+  EXPECT_HAS(r.err, "scenario.yaml:12: the file holds 2 YAML documents (separated by '---'); a scenario is one");
 
   // a plan.csv above 128 MiB (sparse: no disk used) is refused by its size, not read
   const std::string huge = dir_ + "/huge.csv";
