@@ -3,7 +3,9 @@
 // the structured interior point (its structured_tol), with their iterations, times and the agreement of
 // the optima; then the structured solver's time per iteration split into function evaluation, KKT
 // assembly, factorisation and solves (best of R cold solves of the first program).
-// Usage: tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R]
+// With --sweep, the same inner programs again, each solver at several tolerances with its own warm starts,
+// against IPOPT at 1e-10: what accuracy each tolerance buys and at how many iterations.
+// Usage: tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R] [--sweep]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,13 +28,32 @@ double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// How far two optima of one program lie apart, as the tests measure it: the objective (relative), i_w
+// without its last two points and the tight tube's width without the last tube, both outside the objective
+struct Distance {
+  double obj = 0, iw = 0, width = 0;  // [-], [rad], [rad]
+};
+Distance distance(const tiltwing::AircraftParams& params, const tiltwing::TubeProblem& tp,
+                  const tiltwing::TubeSolution& a, const tiltwing::TubeSolution& b) {
+  Distance d;
+  std::vector<double> alo, ahi, blo, bhi;
+  tiltwing::tightTube(params, tp, a.iw, &alo, &ahi);
+  tiltwing::tightTube(params, tp, b.iw, &blo, &bhi);
+  for (size_t k = 0; k + 1 < a.iw.size(); ++k) {
+    if (k + 2 < a.iw.size()) d.iw = std::max(d.iw, std::fabs(a.iw[k] - b.iw[k]));
+    d.width = std::max(d.width, std::fabs((ahi[k] - alo[k]) - (bhi[k] - blo[k])));
+  }
+  d.obj = std::fabs(a.objective - b.objective) / std::max(1e-300, std::fabs(a.objective));
+  return d;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace tiltwing;
   BenchArgs args;
-  if (!args.parse(argc, argv, {"steps", "inner", "repeat"}, {},
-                  "tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R]"))
+  if (!args.parse(argc, argv, {"steps", "inner", "repeat"}, {"sweep"},
+                  "tube_solver_bench [SCENARIO] [--steps N] [--inner K] [--repeat R] [--sweep]"))
     return 2;
   const int inners = std::max(1L, args.number("inner", 2)), repeat = std::max(1L, args.number("repeat", 3));
   MeshedScenario ms;
@@ -62,6 +83,7 @@ int main(int argc, char** argv) {
               "struct [s]", "its", "s/it", "ratio", "rel. obj", "max d i_w", "max d width");
   TubeWarmStart warm_a, warm_b;
   TubeProblem first;
+  std::vector<TubeProblem> programs;  // the inner iterations' programs, for the accuracy sweep
   for (int inner = 1; inner <= inners; ++inner) {
     setUpTube(c, *dc, guess, &cache, &tp, &res);
     if (inner == 1) first = tp;
@@ -74,23 +96,13 @@ int main(int argc, char** argv) {
     t0 = std::chrono::steady_clock::now();
     const TubeSolution b = solveTubeProgram(params, tp, tb, &warm_b);
     const double time_b = since(t0);
-    double diw = 0, dw = 0;
-    if (usable(a.status) && usable(b.status)) {
-      // as in the tests: the tight tube from each i_w; i_w at the last two points and the last tube are
-      // outside the objective
-      std::vector<double> alo, ahi, blo, bhi;
-      tightTube(params, tp, a.iw, &alo, &ahi);
-      tightTube(params, tp, b.iw, &blo, &bhi);
-      for (size_t k = 0; k + 1 < a.iw.size(); ++k) {
-        if (k + 2 < a.iw.size()) diw = std::max(diw, std::fabs(a.iw[k] - b.iw[k]));
-        dw = std::max(dw, std::fabs((ahi[k] - alo[k]) - (bhi[k] - blo[k])));
-      }
-    }
+    const Distance d = usable(a.status) && usable(b.status) ? distance(params, tp, a, b) : Distance{};
+    programs.push_back(tp);
     const double deg = 180 / M_PI;
     std::printf("%5d %10.4f %5d %10.5f %10.4f %5d %10.5f %8.1f %10.2e %8.2e deg %8.2e deg  %s / %s\n", inner, time_a,
                 a.iterations, time_a / std::max(1, a.iterations), time_b, b.iterations,
                 time_b / std::max(1, b.iterations), time_b > 0 ? time_a / time_b : 0.0,
-                std::fabs(a.objective - b.objective) / std::max(1e-300, std::fabs(a.objective)), diw * deg, dw * deg,
+                d.obj, d.iw * deg, d.width * deg,
                 toString(a.status), toString(b.status));
     if (!usable(a.status)) break;
     rolloutGuess(c, m.ps, tp.tau, [&](size_t k, double, double) { return a.torque[k]; }, s.loop.update_energy,
@@ -110,7 +122,7 @@ int main(int argc, char** argv) {
     std::printf("structured set-up failed: %s\n", err.c_str());
     return 1;
   }
-  std::printf("\nstructured set-up (structure, KKT targets, buffers), once per solve in the planner: %.2f ms\n",
+  std::printf("\nstructured set-up (structure, KKT targets, buffers), once per mesh in the planner: %.2f ms\n",
               1e3 * since(t_setup));
   // with the slack reset (the default) and without it, on the same program
   const double resets[2] = {is.slack_reset, 0.0};
@@ -136,6 +148,46 @@ int main(int argc, char** argv) {
                 reset, repeat, its, best, best * per, bt.eval_s * per, bt.assemble_s * per, bt.factor_s * per,
                 bt.factorizations, bt.solve_s * per, bt.solves,
                 (best - bt.eval_s - bt.assemble_s - bt.factor_s - bt.solve_s) * per);
+  }
+  if (args.flag("sweep")) {
+    // a reference from IPOPT alone, far tighter than any setting below
+    struct Variant {
+      TubeSolver solver;
+      double tol;
+    };
+    const std::vector<Variant> variants = {{TubeSolver::Ipopt, 1e-10}, {TubeSolver::Ipopt, s.tube.tol},
+                                           {TubeSolver::Ipopt, 1e-6},  {TubeSolver::Structured, 1e-9},
+                                           {TubeSolver::Structured, 1e-8}, {TubeSolver::Structured, 1e-7},
+                                           {TubeSolver::Structured, 1e-6}, {TubeSolver::Structured, 1e-5}};
+    std::vector<TubeSolution> reference;
+    const double deg = 180 / M_PI;
+    std::printf("\naccuracy sweep: each setting with its own warm starts, against IPOPT at tol 1e-10\n%-22s %5s %8s %9s"
+                " %9s %10s %12s\n", "solver, tol", "inner", "its", "time [s]", "s/it", "rel. obj", "max d i_w, width [deg]");
+    for (const Variant& v : variants) {
+      TubeWarmStart warm;
+      TubeSettings t = s.tube;
+      t.solver = v.solver;
+      (v.solver == TubeSolver::Ipopt ? t.tol : t.structured_tol) = v.tol;
+      int its = 0;
+      double total = 0;
+      for (size_t i = 0; i < programs.size(); ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const TubeSolution x = solveTubeProgram(params, programs[i], t, &warm);
+        const double wall = since(t0);
+        its += x.iterations;
+        total += wall;
+        if (reference.size() < programs.size()) {
+          reference.push_back(x);
+          continue;
+        }
+        const Distance d = usable(x.status) ? distance(params, programs[i], reference[i], x) : Distance{};
+        std::printf("%-9s %-12g %5zu %8d %9.4f %9.5f %10.2e %9.2e %9.2e  %s\n",
+                    v.solver == TubeSolver::Ipopt ? "IPOPT" : "structured", v.tol, i + 1, x.iterations, wall,
+                    wall / std::max(1, x.iterations), d.obj, d.iw * deg, d.width * deg, toString(x.status));
+      }
+      std::printf("%-9s %-12g %5s %8d %9.4f\n", v.solver == TubeSolver::Ipopt ? "IPOPT" : "structured", v.tol, "all",
+                  its, total);
+    }
   }
   return 0;
 }

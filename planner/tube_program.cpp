@@ -389,6 +389,48 @@ bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool
   return true;
 }
 
+}  // namespace
+
+// The structured solver and the structure it was set up for: the Jacobian's and Hessian's sparsity, which
+// fix the KKT targets that setup() resolves (2.3 ms at N = 1000, against ~2 ms an iteration)
+struct StructuredTubeSetUp {
+  StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm;
+  int n = 0, m = 0;
+  std::vector<int> jrow, jcol, hrow, hcol;
+
+  // reads the program's sparsity into the four arrays
+  static void structureOf(StageProgram& prog, std::vector<int>* jr, std::vector<int>* jc, std::vector<int>* hr,
+                          std::vector<int>* hc) {
+    jr->resize(prog.jacobianNonzeros());
+    jc->resize(jr->size());
+    hr->resize(prog.hessianNonzeros());
+    hc->resize(hr->size());
+    prog.jacobianStructure(jr->data(), jc->data());
+    prog.hessianStructure(hr->data(), hc->data());
+  }
+  // sets the solver up for `prog`, or reuses the last set-up if the structure is the same; false with `err`
+  bool prepare(StageProgram& prog, const StructuredIpmSettings& is, std::string* err) {
+    ipm.settings() = is;
+    std::vector<int> jr, jc, hr, hc;
+    structureOf(prog, &jr, &jc, &hr, &hc);
+    if (n == prog.numVars() && m == prog.numRows() && jr == jrow && jc == jcol && hr == hrow && hc == hcol &&
+        ipm.refreshBounds(prog, nullptr)) {
+      return true;
+    }
+    n = m = 0;
+    if (!ipm.setup(prog, err)) return false;
+    n = prog.numVars();
+    m = prog.numRows();
+    jrow.swap(jr);
+    jcol.swap(jc);
+    hrow.swap(hr);
+    hcol.swap(hc);
+    return true;
+  }
+};
+
+namespace {
+
 // the structured interior-point method on the same TNLP: stage k holds the six variables of step k and
 // its eight rows (two equalities, the tilt dynamics), which reach only steps k and k + 1
 bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWarmStart* warm, TubeSolution* sol,
@@ -399,13 +441,15 @@ bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWar
   is.max_iter = s.max_iter;
   is.tol = s.structured_tol;
   is.print_level = s.print_level;  // > 0: one line per iteration on stderr
-  StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(is);
+  std::shared_ptr<StructuredTubeSetUp> su = warm && warm->structured ? warm->structured
+                                                                     : std::make_shared<StructuredTubeSetUp>();
   std::string err;
-  if (!ipm.setup(prog, &err)) {
+  if (!su->prepare(prog, is, &err)) {
     sol->status = SolveStatus::NumericalError;
     sol->message = "structured IPM: " + err;
     return false;
   }
+  StructuredIpm<TubeNlp::kVarsPerStep, 2>& ipm = su->ipm;
   IpmPoint pt;
   if (use_warm) {
     pt.x = warm->x;
@@ -427,7 +471,10 @@ bool solveStructured(TubeNlp& nlp, const TubeSettings& s, bool use_warm, TubeWar
   *x = pt.x;
   rows->assign(nr, 0.0);
   nlp.eval_g(nv, x->data(), true, nr, rows->data());
-  if (warm) *warm = usable(r.status) ? TubeWarmStart{pt.x, pt.z_lower, pt.z_upper, pt.lambda} : TubeWarmStart{};
+  if (warm) {
+    *warm = usable(r.status) ? TubeWarmStart{pt.x, pt.z_lower, pt.z_upper, pt.lambda, nullptr} : TubeWarmStart{};
+    warm->structured = su;  // the set-up outlives a failed solve: the next program may have the same structure
+  }
   return true;
 }
 

@@ -2,6 +2,7 @@
 // solved with IPOPT using its exact sparse Jacobian and Hessian.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,10 @@ struct TubeSettings {
   bool thrust_limit = true;              // T(tau, alpha) <= T_bar at the tube vertices (docs/paper-notes.md, 'Thrust limit in P2')
   double refit_half_width = 5 * M_PI / 180;  // window of the quadratic refits of g_k, h_k [rad]
   int max_iter = 300;                    // solver iterations per solve
-  double structured_tol = 1e-9;          // the structured solver's dual and complementarity tolerance (same
-                                         // scaling as tol); it is cheap enough to solve tightly
+  double structured_tol = 1e-6;          // the structured solver's dual and complementarity tolerance (same
+                                         // scaling as tol). Against IPOPT at 1e-10 on paper_forward (N = 1000,
+                                         // three inner solves): i_w within 3.4e-3 deg, objective 2e-8 relative,
+                                         // closer than IPOPT at 1e-6 (0.022 deg) or at its default 1e-4 (0.097 deg)
   double tol = 1e-4;                     // IPOPT's overall (optimality) tolerance on the scaled problem, where 1 is a
                                          // 1-degree deviation along the whole path; feasibility is held to 1e-10 rad
                                          // apart. Tubes, climbs and excursions agree with 1e-9 to the digits reported,
@@ -51,8 +54,14 @@ struct TubeProblem {
 };
 
 /// IPOPT's primal-dual point, carried from one P2 iteration to the next (same mesh) as a warm start.
+struct StructuredTubeSetUp;  // the structured solver set up for one program's structure (tube_program.cpp)
+
+/// Primal-dual point of the previous solve, and the structured solver's set-up, which the next solve reuses
+/// while the program's structure (mesh, rows, bounds' kinds) is unchanged. One chain of solves: a copy
+/// shares the set-up, so copies must not solve concurrently.
 struct TubeWarmStart {
   std::vector<double> x, z_lower, z_upper, lambda;
+  std::shared_ptr<StructuredTubeSetUp> structured;
   bool valid() const { return !x.empty(); }
 };
 

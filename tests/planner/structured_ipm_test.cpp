@@ -306,6 +306,65 @@ TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
   EXPECT_GE(compared, 8);
 }
 
+// The structured solver's set-up travels with the warm start and is reused while the program's structure
+// stays; only its bounds are re-read. A solve with the reused set-up must equal, to the last bit, one from
+// a fresh set-up at the same warm point, and a program of another mesh must set the solver up again
+TEST(StructuredIpm, AReusedSetUpSolvesAsAFreshOne) {
+  const std::string file = std::string(TILTWING_SOURCE_DIR) + "/scenarios/paper_forward.yaml";
+  MeshedScenario ms;
+  ASSERT_TRUE(meshScenario(loadScenario(file), 100, &ms)) << ms.res.diagnosis;
+  const PlannerContext c = ms.context();
+  Guess guess;
+  InitialGuess ig;
+  ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
+  const Reference ref = meshedReference(ms);
+  TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim);
+  TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
+  TubeSettings ts = ms.settings.tube;
+  ts.solver = TubeSolver::Structured;
+  TubeWarmStart chain;
+  setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+  const TubeSolution first = solveTubeProgram(ms.params, tp, ts, &chain);
+  ASSERT_EQ(first.status, SolveStatus::Solved) << first.message;
+  ASSERT_TRUE(chain.structured);
+  const StructuredTubeSetUp* kept = chain.structured.get();
+  // the next inner iteration: new refits and alpha bounds on the same mesh
+  rolloutGuess(c, ms.p1.ps, tp.tau, [&](size_t k, double, double) { return first.torque[k]; },
+               ms.settings.loop.update_energy, &guess);
+  setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+  // and bounds that move (within an outer iteration the alpha bounds stay; a receding horizon moves them)
+  for (size_t k = 1; k < tp.alpha_hi.size(); ++k) tp.alpha_hi[k] = std::max(tp.alpha_lo[k] + 0.2 * kDeg, tp.alpha_hi[k] - 2 * kDeg);
+  TubeWarmStart fresh = chain;
+  fresh.structured.reset();
+  const TubeSolution reused = solveTubeProgram(ms.params, tp, ts, &chain);
+  const TubeSolution again = solveTubeProgram(ms.params, tp, ts, &fresh);
+  ASSERT_EQ(reused.status, SolveStatus::Solved) << reused.message;
+  EXPECT_EQ(chain.structured.get(), kept);
+  EXPECT_GT(reused.iterations, 0);
+  EXPECT_EQ(reused.iterations, again.iterations);
+  EXPECT_EQ(reused.objective, again.objective);
+  EXPECT_EQ(reused.iw, again.iw);
+  EXPECT_EQ(reused.torque, again.torque);
+  // another mesh through the same chain: its warm point does not fit, so a cold solve on a new set-up
+  MeshedScenario other;
+  ASSERT_TRUE(meshScenario(loadScenario(file), 80, &other)) << other.res.diagnosis;
+  const PlannerContext oc = other.context();
+  Guess og;
+  InitialGuess oig;
+  ASSERT_TRUE(meshedInitialGuess(&other, &og, &oig)) << other.res.diagnosis;
+  TubeProblem otp = tubeProblem(oc, other.p1.ps, other.p1.p1.tau, meshedReference(other), oig.trim);
+  ASSERT_NE(otp.delta.size(), tp.delta.size());
+  TubeSetUpCache ocache = tubeSetUpCache(oig, otp.delta.size());
+  setUpTube(oc, *other.dc, og, &ocache, &otp, &other.res);
+  TubeWarmStart none;
+  const TubeSolution cold = solveTubeProgram(other.params, otp, ts, &none);
+  const TubeSolution through = solveTubeProgram(other.params, otp, ts, &chain);
+  ASSERT_EQ(cold.status, SolveStatus::Solved) << cold.message;
+  EXPECT_EQ(through.iterations, cold.iterations);
+  EXPECT_EQ(through.objective, cold.objective);
+  EXPECT_EQ(through.iw, cold.iw);
+}
+
 // P1 of every shipped scenario (its own w_t, on the graded mesh Algorithm 1 builds from 200 uniform steps)
 // by the structured solver against IPOPT converged more tightly: the optimum and the speed profile
 TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
