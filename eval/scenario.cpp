@@ -117,6 +117,7 @@ void readDc(YamlMap m, DcSettings* s) {
                                                                               : DcSettings::Weights::Speed;
   s->mode = m.string("mode", "table", {"table", "per_step"}) == "per_step" ? DcSettings::Mode::PerStep
                                                                            : DcSettings::Mode::Table;
+  s->threads = static_cast<int>(m.integer("threads", s->threads, 0, 64));
   m.finish();
 }
 

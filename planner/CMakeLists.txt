@@ -25,4 +25,4 @@ add_library(tiltwing_planner
 )
 target_include_directories(tiltwing_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tiltwing_planner PUBLIC tiltwing_common Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT PkgConfig::CLP tiltwing::glpk ${TILTWING_NLOPT})
+  PRIVATE PkgConfig::IPOPT PkgConfig::CLP tiltwing::glpk ${TILTWING_NLOPT} Threads::Threads)

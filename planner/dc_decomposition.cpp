@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "planner/aerodynamics.h"
 #include "common/cancellation.h"
@@ -148,14 +149,25 @@ void DcDecomposition::buildTable(double v_lo, double v_hi, double tau_hi) {
   for (int j = 0; j < nt; ++j) grid_tau_[j] = tau_hi * j / (nt - 1);
   table_.assign(static_cast<size_t>(nv) * nt, DcPair{});
   report_ = TableReport{};
-  for (int i = 0; i < nv; ++i) {
-    throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
-    const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
-    for (int j = 0; j < nt; ++j) {
-      DcSplitResult r = split(e, grid_tau_[j]);
-      report_.add(r);
-      table_[static_cast<size_t>(i) * nt + j] = std::move(r.pair);
+  // each node is one split, independent of the others: rows of the grid go to the threads in turn, and the
+  // report takes the nodes in order afterwards, so that neither depends on the number of threads
+  std::vector<DcSplitResult> nodes(static_cast<size_t>(nv) * nt);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int workers = std::clamp(s_.threads > 0 ? s_.threads : static_cast<int>(std::min(cores, 8u)), 1, nv);
+  auto rows = [&](int first) {
+    for (int i = first; i < nv && !cancelRequested(); i += workers) {
+      const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
+      for (int j = 0; j < nt; ++j) nodes[static_cast<size_t>(i) * nt + j] = split(e, grid_tau_[j]);
     }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(rows, t);
+  rows(0);
+  for (std::thread& t : pool) t.join();
+  throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
+  for (size_t k = 0; k < nodes.size(); ++k) {
+    report_.add(nodes[k]);
+    table_[k] = std::move(nodes[k].pair);
   }
 }
 

@@ -24,6 +24,8 @@ struct DcSettings {
   Weights weights = Weights::Speed;   // bilinear weights linear in V = sqrt(E) (docs/paper-notes.md) or in E (paper)
   enum class Mode { Table, PerStep };
   Mode mode = Mode::Table;            // Table: paper's lookup; PerStep: split at each (E_k, tau_k) (improvement)
+  int threads = 0;                    // threads that build the table (0: one per core, at most 8); the nodes are
+                                      // independent, so the table is the same for any number
 };
 
 /// A DC pair on the fit range, in the scaled argument u = (alpha - centre)/half_width.

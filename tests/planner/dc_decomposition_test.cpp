@@ -204,6 +204,44 @@ TEST(DcDecomposition, TableInterpolationIsConvexAndCloseToExact) {
   EXPECT_LT(worst_rel, 0.02);
 }
 
+// The table's nodes are built on several threads; the table and its report must not depend on how many,
+// and each node must be the direct split at its (E, tau)
+TEST(DcDecomposition, TableIsTheSameOnAnyNumberOfThreads) {
+  const AircraftParams params;
+  DcSettings s;
+  s.grid_speed = 7;  // rows that three threads share unevenly
+  s.grid_tau = 5;
+  s.threads = 1;
+  DcDecomposition one(params, s);
+  one.buildTable(0.5, 40, params.thrust_max);
+  s.threads = 3;
+  DcDecomposition three(params, s);
+  three.buildTable(0.5, 40, params.thrust_max);
+  EXPECT_EQ(one.report().nodes, 35);
+  EXPECT_EQ(three.report().nodes, 35);
+  EXPECT_EQ(one.report().fit_max, three.report().fit_max);
+  EXPECT_EQ(one.report().inflation_max, three.report().inflation_max);
+  EXPECT_EQ(one.report().min_g2, three.report().min_g2);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> dv(0.5, 40), dt(0, params.thrust_max);
+  for (int t = 0; t < 50; ++t) {
+    const double v = dv(rng), tau = dt(rng);
+    const DcPair a = one.at(v * v, tau), b = three.at(v * v, tau);
+    ASSERT_EQ(a.g.size(), b.g.size());
+    for (Eigen::Index i = 0; i < a.g.size(); ++i) {
+      EXPECT_EQ(a.g[i], b.g[i]);
+      EXPECT_EQ(a.h[i], b.h[i]);
+    }
+  }
+  // a node: V = 0.5 + 3 (39.5 / 6), tau = 2 T_bar / 4
+  const double v = 0.5 + 3 * 39.5 / 6, tau = params.thrust_max / 2;
+  const DcPair node = three.at(v * v, tau), direct = three.split(v * v, tau).pair;
+  for (Eigen::Index i = 0; i < node.g.size(); ++i) {
+    EXPECT_NEAR(node.g[i], direct.g[i], 1e-9 * (1 + std::fabs(direct.g[i])));
+    EXPECT_NEAR(node.h[i], direct.h[i], 1e-9 * (1 + std::fabs(direct.h[i])));
+  }
+}
+
 TEST(DcDecomposition, QuadraticRefitIsConvexAndConvergesToTaylor) {
   const AircraftParams params;
   DcSettings s;
