@@ -67,10 +67,31 @@ bool bracketRoot(const std::function<double(double)>& r, double lo, double hi, d
   return found;
 }
 
+// Newton's method on r from `start`, inside [lo, hi], to |r| < tol: the trim moves little from one step to
+// the next, so a few evaluations reach it. False if it stalls at a bound, or if the root lies over a degree
+// from the start, where a nearer root may have been jumped over (SLSQP decides those)
+bool newtonRoot(const std::function<double(double)>& r, double lo, double hi, double start, double tol, double* root) {
+  const double h = 1e-7, reach = M_PI / 180;
+  double a = std::clamp(start, lo, hi), ra = r(a);
+  for (int it = 0; it < 12; ++it) {
+    if (std::fabs(ra) < tol) break;
+    const double d = (r(a + h) - r(a - h)) / (2 * h);
+    if (!std::isfinite(d) || d == 0) return false;
+    const double next = std::clamp(a - ra / d, lo, hi);
+    if (next == a) return false;
+    a = next;
+    ra = r(a);
+  }
+  if (!(std::fabs(ra) < tol) || std::fabs(a - start) > reach) return false;
+  *root = a;
+  return true;
+}
+
 }  // namespace
 
 TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
-                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start) {
+                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start,
+                      bool newton_first) {
   const int n = static_cast<int>(target.size());
   TrimResult res;
   res.alpha.assign(n, alpha_start);
@@ -100,11 +121,19 @@ TrimResult trimAngles(const std::function<double(int, double)>& f, const std::ve
     std::vector<double> x{data.start};
     double val = 0;
     bool ok = false;
-    try {
-      opt.optimize(x, val);
-      ok = std::fabs(f(k, x[0]) - target[k]) < 1e-5 * std::max(1.0, std::fabs(target[k]));
-    } catch (const std::exception&) {
-      ok = false;  // SLSQP gives up on some steps: the bracketing search below decides
+    const double accept = 1e-5 * std::max(1.0, std::fabs(target[k]));  // [N]
+    if (newton_first) {
+      auto r = [&](double a) { return f(k, a) - target[k]; };
+      ok = newtonRoot(r, lo, hi, data.start, 1e-3 * accept, &x[0]);
+    }
+    if (!ok) {
+      try {
+        x[0] = data.start;
+        opt.optimize(x, val);
+        ok = std::fabs(f(k, x[0]) - target[k]) < accept;
+      } catch (const std::exception&) {
+        ok = false;  // SLSQP gives up on some steps: the bracketing search below decides
+      }
     }
     if (!ok) {
       double root = 0;

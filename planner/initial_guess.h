@@ -10,7 +10,7 @@
 
 namespace tiltwing {
 
-/// Trim angles of attack f_k(alpha) = m g cos gamma*_k + m E_k gamma*'_k, solved with NLopt LD_SLSQP.
+/// Trim angles of attack f_k(alpha) = m g cos gamma*_k + m E_k gamma*'_k, solved by Newton or NLopt LD_SLSQP.
 struct TrimResult {
   std::vector<double> alpha;  // (N) trim alpha per step [rad]; the closest bound where no trim exists
   std::vector<double> alpha_lo, alpha_hi;  // (N) the alpha bounds each step was trimmed within [rad]
@@ -24,8 +24,11 @@ struct TrimResult {
 /// Solves the trim of every step within [alpha_lo_k, alpha_hi_k]; `f(k, alpha)` is the normal force.
 /// Where no root exists, alpha is the bound closest to trim and the step is counted as untrimmed.
 /// `bounds(k, alpha_ref, lo, hi)` gives step k's alpha interval around the previous step's trim (false: empty).
+/// `newton_first`: each step tries Newton's method from the previous trim first (a few evaluations), and
+/// SLSQP (the closest root to that trim) where Newton stalls or lands over a degree away.
 TrimResult trimAngles(const std::function<double(int, double)>& f, const std::vector<double>& target,
-                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start);
+                      const std::function<bool(int, double, double*, double*)>& bounds, double alpha_start,
+                      bool newton_first = true);
 
 /// Time-varying LQR of the discrete tilt dynamics (30)-(31) about a reference, with saturation.
 struct TiltTracker {

@@ -2,11 +2,17 @@
 // each step of planner_steps.h alone, then the chain, against its own definition.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "eval/scenario.h"
 #include "planner/aerodynamics.h"
 #include "planner/bisect.h"
+#include "planner/initial_guess.h"
 #include "planner/planner_steps.h"
 #include "tests/support/meshed_scenario.h"
 
@@ -201,6 +207,59 @@ TEST(PlannerSteps, FinalStatusFlagsAnOpenTube) {
   finalStatus(c.context(), &res);
   EXPECT_EQ(res.status, SolveStatus::Inaccurate);
   EXPECT_NE(res.diagnosis.find("tube width"), std::string::npos);
+}
+
+// The trim by Newton's method from the previous step's trim against SLSQP alone (the closest root to it), on
+// every shipped scenario: the same angles, in fewer evaluations of the wing model
+TEST(PlannerSteps, NewtonTrimMatchesSlsqpOnEveryShippedScenario) {
+  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 8u);
+  long evals_newton = 0, evals_slsqp = 0;
+  double worst = 0;
+  for (const std::string& file : files) {
+    SCOPED_TRACE(file);
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(file), 200, &ms)) << ms.res.diagnosis;
+    const AircraftParams& p = ms.params;
+    const std::vector<double>& e = ms.p1.p1.energy;
+    const std::vector<double>& tau = ms.p1.p1.tau;
+    const std::vector<double>& gam = ms.p1.ps.gamma;
+    const std::vector<double>& rate = ms.p1.ps.gamma_rate;
+    std::vector<double> target(ms.p1.ps.delta.size());
+    for (size_t k = 0; k < target.size(); ++k) {
+      target[k] = p.mass * p.gravity * std::cos(gam[k]) + p.mass * e[k] * rate[k];  // m g cos gamma* + m E gamma*'
+    }
+    long* counter = nullptr;
+    const auto f = [&](int k, double a) {
+      ++*counter;
+      return normalForce(p, a, e[k], tau[k]);
+    };
+    const auto bounds = [&](int k, double a_ref, double* lo, double* hi) {
+      return alphaBounds(p, *ms.dc, ms.settings.tube.alpha_e_max, e[k], tau[k], a_ref, lo, hi);
+    };
+    const double start = ms.scenario.boundary.iw0 - ms.scenario.boundary.gamma0;
+    counter = &evals_newton;
+    const TrimResult a = trimAngles(f, target, bounds, start, true);
+    counter = &evals_slsqp;
+    const TrimResult b = trimAngles(f, target, bounds, start, false);
+    ASSERT_EQ(a.empty_step, b.empty_step);
+    ASSERT_EQ(a.alpha.size(), b.alpha.size());
+    EXPECT_EQ(a.untrimmed, b.untrimmed);
+    for (size_t k = 0; k < a.alpha.size(); ++k) {
+      ASSERT_NEAR(a.alpha[k], b.alpha[k], 1e-7) << "k = " << k;
+      ASSERT_NEAR(a.alpha_lo[k], b.alpha_lo[k], 1e-6) << "k = " << k;
+      ASSERT_NEAR(a.alpha_hi[k], b.alpha_hi[k], 1e-6) << "k = " << k;
+      worst = std::max(worst, std::fabs(a.alpha[k] - b.alpha[k]));
+    }
+  }
+  std::printf("trim: largest difference %.2e rad; wing-model evaluations %ld by Newton first, %ld by SLSQP alone\n",
+              worst, evals_newton, evals_slsqp);
+  EXPECT_LT(2 * evals_newton, evals_slsqp);
 }
 
 // the middle of the chain on the cruise case: initial guess, tube set-up, inner loop
