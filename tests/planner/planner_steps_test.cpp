@@ -212,12 +212,7 @@ TEST(PlannerSteps, FinalStatusFlagsAnOpenTube) {
 // The trim by Newton's method from the previous step's trim against SLSQP alone (the closest root to it), on
 // every shipped scenario: the same angles, in fewer evaluations of the wing model
 TEST(PlannerSteps, NewtonTrimMatchesSlsqpOnEveryShippedScenario) {
-  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = shippedScenarioFiles();
   ASSERT_GE(files.size(), 8u);
   long evals_newton = 0, evals_slsqp = 0;
   double worst = 0;

@@ -229,12 +229,7 @@ TEST(StructuredIpm, MatchesIpoptOnGeneratedTubePrograms) {
 // grading), by the structured solver against IPOPT converged tightly; the second solve of each starts warm
 // from that solver's own first solution, around the guess rolled out with IPOPT's torque
 TEST(StructuredIpm, MatchesIpoptOnEveryShippedScenario) {
-  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = shippedScenarioFiles();
   ASSERT_GE(files.size(), 8u);
   // scenarios that differ only outside P2 (gusts, evaluation) give the same programs: solved once
   std::vector<std::vector<double>> seen;
@@ -316,14 +311,12 @@ TEST(StructuredIpm, AReusedSetUpSolvesAsAFreshOne) {
   const PlannerContext c = ms.context();
   Guess guess;
   InitialGuess ig;
-  ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
-  const Reference ref = meshedReference(ms);
-  TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, ref, ig.trim);
-  TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
+  TubeSetUpCache cache;
+  TubeProblem tp;
+  ASSERT_TRUE(meshedTubeProgram(&ms, &guess, &ig, &cache, &tp)) << ms.res.diagnosis;
   TubeSettings ts = ms.settings.tube;
   ts.solver = TubeSolver::Structured;
   TubeWarmStart chain;
-  setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
   const TubeSolution first = solveTubeProgram(ms.params, tp, ts, &chain);
   ASSERT_EQ(first.status, SolveStatus::Solved) << first.message;
   ASSERT_TRUE(chain.structured);
@@ -348,14 +341,12 @@ TEST(StructuredIpm, AReusedSetUpSolvesAsAFreshOne) {
   // another mesh through the same chain: its warm point does not fit, so a cold solve on a new set-up
   MeshedScenario other;
   ASSERT_TRUE(meshScenario(loadScenario(file), 80, &other)) << other.res.diagnosis;
-  const PlannerContext oc = other.context();
   Guess og;
   InitialGuess oig;
-  ASSERT_TRUE(meshedInitialGuess(&other, &og, &oig)) << other.res.diagnosis;
-  TubeProblem otp = tubeProblem(oc, other.p1.ps, other.p1.p1.tau, meshedReference(other), oig.trim);
+  TubeSetUpCache ocache;
+  TubeProblem otp;
+  ASSERT_TRUE(meshedTubeProgram(&other, &og, &oig, &ocache, &otp)) << other.res.diagnosis;
   ASSERT_NE(otp.delta.size(), tp.delta.size());
-  TubeSetUpCache ocache = tubeSetUpCache(oig, otp.delta.size());
-  setUpTube(oc, *other.dc, og, &ocache, &otp, &other.res);
   TubeWarmStart none;
   const TubeSolution cold = solveTubeProgram(other.params, otp, ts, &none);
   const TubeSolution through = solveTubeProgram(other.params, otp, ts, &chain);
@@ -368,12 +359,7 @@ TEST(StructuredIpm, AReusedSetUpSolvesAsAFreshOne) {
 // P1 of every shipped scenario (its own w_t, on the graded mesh Algorithm 1 builds from 200 uniform steps)
 // by the structured solver against IPOPT converged more tightly: the optimum and the speed profile
 TEST(StructuredIpm, P1MatchesIpoptOnEveryShippedScenario) {
-  const std::string dir = std::string(TILTWING_SOURCE_DIR) + "/scenarios/";
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = shippedScenarioFiles();
   ASSERT_GE(files.size(), 8u);
   double worst_obj = 0, worst_v = 0;
   int compared = 0, its_a = 0, its_b = 0;

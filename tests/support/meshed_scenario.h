@@ -4,9 +4,11 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "eval/scenario.h"
 #include "planner/planner_steps.h"
+#include "planner/tube_program.h"
 
 namespace tiltwing {
 
@@ -33,5 +35,12 @@ bool meshedInitialGuess(MeshedScenario* ms, Guess* guess, InitialGuess* ig);
 
 /// The reference path angle of `ms`: P1's, as Algorithm 1's first outer iteration flies it.
 inline Reference meshedReference(const MeshedScenario& ms) { return {ms.p1.ps.gamma, ms.p1.ps.gamma_rate}; }
+
+/// The first P2 program of `ms` as Algorithm 1 sets it up: the initial guess, the program around it and
+/// its set-up cache, refits and bounds included; false (see ms->res.diagnosis) if the guess fails.
+bool meshedTubeProgram(MeshedScenario* ms, Guess* guess, InitialGuess* ig, TubeSetUpCache* cache, TubeProblem* tp);
+
+/// The shipped scenario files (scenarios/*.yaml), sorted.
+std::vector<std::string> shippedScenarioFiles();
 
 }  // namespace tiltwing
