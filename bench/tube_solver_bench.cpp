@@ -177,6 +177,13 @@ int main(int argc, char** argv) {
         its += x.iterations;
         total += wall;
         if (reference.size() < programs.size()) {
+          // a yardstick only if it converged
+          std::printf("%-9s %-12g %5zu %8d %9.4f %9.5f %10s %9s %9s  %s (the reference)\n", "IPOPT", v.tol, i + 1,
+                      x.iterations, wall, wall / std::max(1, x.iterations), "", "", "", toString(x.status));
+          if (x.status != SolveStatus::Solved) {
+            std::printf("the reference did not converge: no sweep\n");
+            return 1;
+          }
           reference.push_back(x);
           continue;
         }

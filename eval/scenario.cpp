@@ -134,6 +134,7 @@ void readTube(YamlMap m, TubeSettings* s) {
   }
   s->max_iter = static_cast<int>(m.integer("max_iter", s->max_iter, 1, 100000));
   s->tol = m.number("tol", s->tol, 1e-14, 1e-2);
+  s->structured_tol = m.number("structured_tol", s->structured_tol, 1e-14, 1e-2);
   s->print_level = static_cast<int>(m.integer("print_level", s->print_level, 0, 12));
   m.finish();
 }

@@ -345,14 +345,15 @@ std::string strayTokenReason(char c, int column) {
 // Whether the document that yaml-cpp starts at `pos` opens as a YAML document does: at a '---', or after
 // a line '...' that ended the document started at `previous`.
 bool opensDocument(const std::string& text, int previous, int pos) {
+  // a marker at a line's start, followed by a blank or the line's end, as yaml-cpp reads one
   auto marker = [&](size_t at, const char* m) {
-    if (text.compare(at, 3, m) != 0) return false;
-    return at + 3 >= text.size() || std::strchr(" \t\r\n#", text[at + 3]) != nullptr;
+    if ((at > 0 && text[at - 1] != '\n') || text.compare(at, 3, m) != 0) return false;
+    return at + 3 >= text.size() || std::strchr(" \t\r\n", text[at + 3]) != nullptr;
   };
   if (pos < 0 || static_cast<size_t>(pos) > text.size()) return false;
   if (marker(static_cast<size_t>(pos), "---")) return true;
   for (size_t at = previous < 0 ? 0 : static_cast<size_t>(previous); at < static_cast<size_t>(pos); ++at) {
-    if ((at == 0 || text[at - 1] == '\n') && marker(at, "...")) return true;
+    if (marker(at, "...")) return true;
   }
   return false;
 }
@@ -386,9 +387,12 @@ YAML::Node parseYamlText(const std::string& text, const std::string& file) {
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentStarts starts;
-    int previous = -1;  // position of the latest document's start
+    // yaml-cpp drops a UTF-8 byte-order mark before it counts positions
+    const int bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    int previous = -1;  // position in `text` of the latest document's start
     while (parser.HandleNextDocument(starts)) {
-      const YAML::Mark m = starts.last;
+      YAML::Mark m = starts.last;
+      m.pos += bom;
       // a document after the first starts at '---' or after a '...'; yaml-cpp also begins one at any
       // token that the value before it cannot take ("'x' 'y'"), and at a stuck one over and over
       if (documents > 0 && (m.pos == previous || !opensDocument(text, previous, m.pos))) {

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "planner/aerodynamics.h"
@@ -150,25 +152,44 @@ void DcDecomposition::buildTable(double v_lo, double v_hi, double tau_hi) {
   table_.assign(static_cast<size_t>(nv) * nt, DcPair{});
   report_ = TableReport{};
   // each node is one split, independent of the others: rows of the grid go to the threads in turn, and the
-  // report takes the nodes in order afterwards, so that neither depends on the number of threads
+  // report takes the nodes in order afterwards, so that neither depends on the number of threads. A worker
+  // keeps only the pair and the diagnostics of its nodes (not the fit), and its first exception
   std::vector<DcSplitResult> nodes(static_cast<size_t>(nv) * nt);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int workers = std::clamp(s_.threads > 0 ? s_.threads : static_cast<int>(std::min(cores, 8u)), 1, nv);
+  std::vector<std::exception_ptr> failed(workers);
   auto rows = [&](int first) {
-    for (int i = first; i < nv && !cancelRequested(); i += workers) {
-      const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
-      for (int j = 0; j < nt; ++j) nodes[static_cast<size_t>(i) * nt + j] = split(e, grid_tau_[j]);
+    try {
+      for (int i = first; i < nv && !cancelRequested(); i += workers) {
+        const double e = s_.weights == DcSettings::Weights::Speed ? grid_x_[i] * grid_x_[i] : grid_x_[i];
+        for (int j = 0; j < nt; ++j) {
+          const size_t k = static_cast<size_t>(i) * nt + j;
+          DcSplitResult r = split(e, grid_tau_[j]);
+          table_[k] = std::move(r.pair);
+          r.f.resize(0);
+          nodes[k] = std::move(r);
+        }
+      }
+    } catch (...) {
+      failed[first] = std::current_exception();
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < workers; ++t) pool.emplace_back(rows, t);
+  pool.reserve(workers);
+  for (int t = 1; t < workers; ++t) {
+    try {
+      pool.emplace_back(rows, t);
+    } catch (const std::system_error&) {
+      rows(t);  // no thread to be had: its rows on this one
+    }
+  }
   rows(0);
   for (std::thread& t : pool) t.join();
-  throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
-  for (size_t k = 0; k < nodes.size(); ++k) {
-    report_.add(nodes[k]);
-    table_[k] = std::move(nodes[k].pair);
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
   }
+  throwIfCancelled("the DC table");  // a 1000 x 1000 grid takes minutes
+  for (const DcSplitResult& r : nodes) report_.add(r);
 }
 
 void DcDecomposition::TableReport::add(const DcSplitResult& r) {

@@ -392,7 +392,7 @@ bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool
 }  // namespace
 
 // The structured solver and the structure it was set up for: the Jacobian's and Hessian's sparsity, which
-// fix the KKT targets that setup() resolves (2.3 ms at N = 1000, against ~2 ms an iteration)
+// fix the KKT targets that setup() resolves (about 2 ms at N = 1000, as long as an iteration)
 struct StructuredTubeSetUp {
   StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm;
   int n = 0, m = 0;

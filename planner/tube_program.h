@@ -25,7 +25,7 @@ struct TubeSettings {
   int max_iter = 300;                    // solver iterations per solve
   double structured_tol = 1e-6;          // the structured solver's dual and complementarity tolerance (same
                                          // scaling as tol). Against IPOPT at 1e-10 on paper_forward (N = 1000,
-                                         // three inner solves): i_w within 3.4e-3 deg, objective 2e-8 relative,
+                                         // its first three inner programs): i_w within 3.4e-3 deg, objective 2e-8,
                                          // closer than IPOPT at 1e-6 (0.022 deg) or at its default 1e-4 (0.097 deg)
   double tol = 1e-4;                     // IPOPT's overall (optimality) tolerance on the scaled problem, where 1 is a
                                          // 1-degree deviation along the whole path; feasibility is held to 1e-10 rad
@@ -53,7 +53,6 @@ struct TubeProblem {
   double iw0 = 0, zeta0 = 0, gamma0 = 0;   // initial state
 };
 
-/// IPOPT's primal-dual point, carried from one P2 iteration to the next (same mesh) as a warm start.
 struct StructuredTubeSetUp;  // the structured solver set up for one program's structure (tube_program.cpp)
 
 /// Primal-dual point of the previous solve, and the structured solver's set-up, which the next solve reuses

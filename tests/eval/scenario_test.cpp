@@ -182,6 +182,7 @@ TEST(Scenario, StrayTokenIsASyntaxErrorNotAnEndlessParse) {
       {" - m\n ,", ":2: YAML syntax error: ',' at column 2"},
       {"v\n' #\n,", ":3: YAML syntax error: ',' at column 1"},
       {"name: t\n---\n,\n", ":3: YAML syntax error: ',' at column 1"},  // stuck in the second document
+      {"\xEF\xBB\xBF'x' , 1\n", ":1: YAML syntax error: ',' at column 5"},  // after a byte-order mark
   };
   for (const Case& c : commas) {
     const std::string e = errorOf(c.text);
@@ -196,6 +197,7 @@ TEST(Scenario, StrayTokenIsASyntaxErrorNotAnEndlessParse) {
       {"!\xc3\xa9 a\n? \n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
       {"!\ta\n?\t\n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
       {"&x a\n? b\n", ":2: YAML syntax error: an explicit key ('? ') at column 1"},
+      {"'a' ---\n", ":1: YAML syntax error: '-' at column 5"},  // a document marker only opens a line
   };
   for (const Case& c : others) {
     const std::string e = errorOf(c.text);
@@ -213,6 +215,8 @@ TEST(Scenario, StrayTokenIsASyntaxErrorNotAnEndlessParse) {
   }
   // a real second document, after '---' or after '...', is counted, not taken for a stray token
   EXPECT_NE(errorOf(base() + "...\nname: u\n---\nname: v\n").find("the file holds 3 YAML documents"), std::string::npos);
+  EXPECT_NE(errorOf("\xEF\xBB\xBF" + base() + "--- # two\nname: u\n").find(":10: the file holds 2 YAML documents"),
+            std::string::npos);
   // control characters ("\0,", found by the fuzzer: yaml-cpp skips the NUL)
   EXPECT_NE(errorOf(std::string("\0,", 2)).find(":1: YAML syntax error: control character (byte 0) at column 1"),
             std::string::npos);
@@ -234,6 +238,14 @@ TEST(Scenario, StrayTokenIsASyntaxErrorNotAnEndlessParse) {
     EXPECT_EQ(e.find("YAML syntax error"), std::string::npos) << text << ": " << e;
     EXPECT_EQ(e.find("YAML documents"), std::string::npos) << text << ": " << e;
   }
+}
+
+TEST(Scenario, StructuredToleranceIsAKeyWithARange) {
+  const Scenario sc = parseScenario(base("", "tube:\n  solver: structured\n  structured_tol: 1.0e-9\n"), kDir + "inline.yaml");
+  EXPECT_EQ(sc.planner.tube.structured_tol, 1e-9);
+  EXPECT_EQ(parseScenario(base(), kDir + "inline.yaml").planner.tube.structured_tol, TubeSettings{}.structured_tol);
+  const std::string e = errorOf(base("", "tube:\n  structured_tol: 0.5\n"));
+  EXPECT_NE(e.find("key 'tube.structured_tol'"), std::string::npos) << e;
 }
 
 TEST(Scenario, SyntaxErrorHasLine) {
