@@ -395,36 +395,29 @@ bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool
 // fix the KKT targets that setup() resolves (about 2 ms at N = 1000, as long as an iteration)
 struct StructuredTubeSetUp {
   StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm;
-  int n = 0, m = 0;
-  std::vector<int> jrow, jcol, hrow, hcol;
+  std::vector<int> layout;  // what setup() read: sizes, the stage map, the sparsity (empty: not set up)
 
-  // reads the program's sparsity into the four arrays
-  static void structureOf(StageProgram& prog, std::vector<int>* jr, std::vector<int>* jc, std::vector<int>* hr,
-                          std::vector<int>* hc) {
-    jr->resize(prog.jacobianNonzeros());
-    jc->resize(jr->size());
-    hr->resize(prog.hessianNonzeros());
-    hc->resize(hr->size());
-    prog.jacobianStructure(jr->data(), jc->data());
-    prog.hessianStructure(hr->data(), hc->data());
+  // the program's sizes, stages and slots of its variables, stages of its rows and its sparsity, in one
+  // array; empty if a structure callback fails
+  static std::vector<int> layoutOf(StageProgram& prog) {
+    const int n = prog.numVars(), m = prog.numRows(), nj = prog.jacobianNonzeros(), nh = prog.hessianNonzeros();
+    std::vector<int> l{prog.numStages(), n, m, nj, nh};
+    for (int i = 0; i < n; ++i) l.insert(l.end(), {prog.varStage(i), prog.varSlot(i)});
+    for (int r = 0; r < m; ++r) l.push_back(prog.rowStage(r));
+    const size_t at = l.size();
+    l.resize(at + 2 * static_cast<size_t>(nj) + 2 * static_cast<size_t>(nh));
+    int* p = l.data() + at;
+    if (!prog.jacobianStructure(p, p + nj) || !prog.hessianStructure(p + 2 * nj, p + 2 * nj + nh)) return {};
+    return l;
   }
   // sets the solver up for `prog`, or reuses the last set-up if the structure is the same; false with `err`
   bool prepare(StageProgram& prog, const StructuredIpmSettings& is, std::string* err) {
     ipm.settings() = is;
-    std::vector<int> jr, jc, hr, hc;
-    structureOf(prog, &jr, &jc, &hr, &hc);
-    if (n == prog.numVars() && m == prog.numRows() && jr == jrow && jc == jcol && hr == hrow && hc == hcol &&
-        ipm.refreshBounds(prog, nullptr)) {
-      return true;
-    }
-    n = m = 0;
+    std::vector<int> l = layoutOf(prog);
+    if (!l.empty() && l == layout && ipm.refreshBounds(prog, nullptr)) return true;
+    layout.clear();
     if (!ipm.setup(prog, err)) return false;
-    n = prog.numVars();
-    m = prog.numRows();
-    jrow.swap(jr);
-    jcol.swap(jc);
-    hrow.swap(hr);
-    hcol.swap(hc);
+    layout.swap(l);
     return true;
   }
 };
