@@ -122,22 +122,19 @@ TrimResult trimAngles(const std::function<double(int, double)>& f, const std::ve
     double val = 0;
     bool ok = false;
     const double accept = 1e-5 * std::max(1.0, std::fabs(target[k]));  // [N]
-    if (newton_first) {
-      auto r = [&](double a) { return f(k, a) - target[k]; };
-      ok = newtonRoot(r, lo, hi, data.start, 1e-3 * accept, &x[0]);
-    }
+    const std::function<double(double)> r = [&](double a) { return f(k, a) - target[k]; };  // trim residual [N]
+    if (newton_first) ok = newtonRoot(r, lo, hi, data.start, 1e-3 * accept, &x[0]);
     if (!ok) {
       try {
         x[0] = data.start;
         opt.optimize(x, val);
-        ok = std::fabs(f(k, x[0]) - target[k]) < accept;
+        ok = std::fabs(r(x[0])) < accept;
       } catch (const std::exception&) {
         ok = false;  // SLSQP gives up on some steps: the bracketing search below decides
       }
     }
     if (!ok) {
       double root = 0;
-      auto r = [&](double a) { return f(k, a) - target[k]; };
       if (bracketRoot(r, lo, hi, data.start, &root)) {
         x[0] = root;
         ok = true;
@@ -145,7 +142,7 @@ TrimResult trimAngles(const std::function<double(int, double)>& f, const std::ve
     }
     if (!ok) {
       // no root: the bound nearest to trim; P2 decides whether the path can still be flown
-      const double flo = f(k, lo) - target[k], fhi = f(k, hi) - target[k];
+      const double flo = r(lo), fhi = r(hi);
       x[0] = std::fabs(flo) < std::fabs(fhi) ? lo : hi;
       const double deficit = std::min(std::fabs(flo), std::fabs(fhi));
       if (res.untrimmed == 0) res.first_untrimmed = k;
