@@ -43,9 +43,18 @@ class BlockTridiagonalLdlt {
     perm_.assign(blocks, Perm{});
   }
   int blocks() const { return static_cast<int>(a_.size()); }
+  /// Zeroes the diagonal blocks and the coupled rows of the sub-diagonal blocks (the others stay zero).
   void setZero() {
     for (auto& m : a_) m.setZero();
-    for (auto& m : b_) m.setZero();
+    for (auto& m : b_) m.topRows(coupled_).setZero();
+  }
+  /// Copies the strict lower triangle of every diagonal block onto its upper one, for an assembly that
+  /// writes the lower triangle only.
+  void mirrorLower() {
+    for (auto& a : a_) {
+      for (int j = 1; j < NB; ++j)
+        for (int i = 0; i < j; ++i) a(i, j) = a(j, i);
+    }
   }
   /// Diagonal block A_k (both triangles are used) and sub-diagonal block B_k = K(k+1, k).
   Block& diag(int k) { return a_[k]; }

@@ -40,8 +40,16 @@ struct StructuredIpm<NX, NE>::Work {
   std::vector<int> yidx;              // (m) KKT index of an equality row's multiplier, -1 for the others
   std::vector<char> fixed, has_xl, has_xu, eq, has_gl, has_gu, used;  // used: (stages * NB) slots
   std::vector<double> xl, xu, gl, gu;
-  std::vector<int> jrow, jcol, hrow, hcol, row_ptr, row_ent;
+  std::vector<int> jrow, jcol, hrow, hcol;
   std::vector<double> jval, hval;
+  // the Jacobian by rows, in free columns only (a fixed variable's step is zero) and with repeated entries
+  // of a row merged: row r holds positions csr_ptr[r] .. csr_ptr[r + 1] - 1; every pass over the rows reads
+  // these contiguous arrays instead of the callback's order
+  std::vector<int> csr_ptr;   // (m + 1)
+  std::vector<int> csr_col;   // (nnz) variable
+  std::vector<int> csr_kkt;   // (nnz) its KKT index
+  std::vector<int> csr_of;    // (nj) position of callback entry e, -1 in a fixed column
+  std::vector<double> csr_val;  // (nnz) the values of the last evaluation
   // iterate
   std::vector<double> x, s, y, zl, zu, vl, vu;
   std::vector<double> sxl, sxu, ssl, ssu;  // slacks to the bounds, kept apart from x and s
@@ -50,7 +58,6 @@ struct StructuredIpm<NX, NE>::Work {
   // condensation and directions
   std::vector<double> sigx, sigs, q, cl, cu, cvl, cvu, isxl, isxu, issl, issu;
   std::vector<double> dx, ds, dy, dzl, dzu, dvl, dvu;
-  std::vector<double> ax, as, azl, azu, avl, avu;  // affine (predictor) direction
   typename Kkt::Vecs rhs, sol, res, corr, regd;
   Kkt kkt;
   // the border of the global variables: column g of the KKT matrix over the blocks, its corner (the
@@ -60,37 +67,26 @@ struct StructuredIpm<NX, NE>::Work {
   Eigen::MatrixXd schur;                          // (ng x ng)
   Eigen::LLT<Eigen::MatrixXd> schur_llt;
   Eigen::VectorXd gtmp;                           // (ng)
-  // where each callback entry lands in the KKT matrix, resolved once in setup() (the blocks never move):
-  // `a` the entry, `b` its mirror inside a diagonal block (nullptr: none), a == nullptr: not assembled
-  struct Target {
-    double* a = nullptr;
-    double* b = nullptr;
-  };
-  std::vector<Target> htgt, jtgt;      // (nh) Hessian entries; (nj) entries of equality rows
-  // an inequality row's entries in free columns, free_ent[free_ptr[r] ..], and the targets of
-  // sigma_r J_rp J_rq for p <= q in that order (a repeated column mirrors onto itself: twice the value)
-  std::vector<int> free_ent, free_ptr;  // free_ptr: (m + 1)
-  std::vector<Target> pairs;
-  std::vector<int> pair_ptr;            // (m + 1)
+  // where each entry lands in the KKT matrix, resolved once in setup() (the blocks never move). Only the
+  // lower triangle of the diagonal blocks and of the corner is assembled, and mirrored before the
+  // factorisation, so that every entry has one target. nullptr: not assembled (a fixed variable)
+  std::vector<double*> htgt;   // (nh) Hessian entries
+  std::vector<double*> jtgt;   // (nnz) entries of equality rows, by CSR position (others: nullptr)
+  // an inequality row's sigma_r J_rp J_rq for CSR positions p <= q of the row, in that order
+  std::vector<double*> pairs;
   std::vector<double*> xdiag, ydiag;    // (n), (m) diagonal entry of a free variable / an equality's multiplier
   std::vector<std::pair<double*, double>> fixed_diag;  // unused slots and fixed variables: a constant pivot
 
-  Target target(int i, int j) {
+  // the one assembled entry of the symmetric pair K(i, j), K(j, i)
+  double* target(int i, int j) {
     const int kb = stages * NB;
-    if (i >= kb && j >= kb) {
-      const int gi = i - kb, gj = j - kb;
-      return {&corner(gi, gj), gi != gj ? &corner(gj, gi) : nullptr};
-    }
-    if (i >= kb) return {&border[i - kb][j / NB](j % NB), nullptr};
-    if (j >= kb) return {&border[j - kb][i / NB](i % NB), nullptr};
+    if (i >= kb && j >= kb) return &corner(std::max(i, j) - kb, std::min(i, j) - kb);
+    if (i >= kb) return &border[i - kb][j / NB](j % NB);
+    if (j >= kb) return &border[j - kb][i / NB](i % NB);
     const int bi = i / NB, bj = j / NB, si = i % NB, sj = j % NB;
-    if (bi == bj) return {&kkt.diag(bi)(si, sj), si != sj ? &kkt.diag(bi)(sj, si) : nullptr};
-    if (bi == bj + 1) return {&kkt.sub(bj)(si, sj), nullptr};
-    return {&kkt.sub(bi)(sj, si), nullptr};
-  }
-  static void add(const Target& t, double v) {
-    *t.a += v;
-    if (t.b) *t.b += v;
+    if (bi == bj) return &kkt.diag(bi)(std::max(si, sj), std::min(si, sj));
+    if (bi == bj + 1) return &kkt.sub(bj)(si, sj);
+    return &kkt.sub(bi)(sj, si);
   }
   double* flat(typename Kkt::Vecs& v) { return v[0].data(); }
 
@@ -102,6 +98,9 @@ struct StructuredIpm<NX, NE>::Work {
   }
   // A's factor, then the globals' Schur complement, which must be positive definite (they are primal)
   bool factorize() {
+    kkt.mirrorLower();
+    for (int j = 1; j < ng; ++j)
+      for (int i = 0; i < j; ++i) corner(i, j) = corner(j, i);
     if (!kkt.factorize(NX)) return false;
     if (ng == 0) return true;
     for (int g = 0; g < ng; ++g) {
@@ -274,26 +273,46 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     w.ncomp += w.has_gl[r] + w.has_gu[r];
   }
   // rows may only reach their own stage and the next; the Hessian only neighbouring stages
-  w.row_ptr.assign(m + 1, 0);
+  std::vector<int> row_count(m + 1, 0);
   for (int e = 0; e < w.nj; ++e) {
     const int r = w.jrow[e], c = w.jcol[e];
     const int d = global(c) ? 0 : vst[c] - prog.rowStage(r);
     if (d < 0 || d > 1) return fail("row " + std::to_string(r) + " reaches beyond its stage and the next");
-    ++w.row_ptr[r + 1];
+    ++row_count[r + 1];
   }
-  for (int r = 0; r < m; ++r) w.row_ptr[r + 1] += w.row_ptr[r];
-  w.row_ent.resize(w.nj);
+  for (int r = 0; r < m; ++r) row_count[r + 1] += row_count[r];
   {
-    std::vector<int> fill(w.row_ptr.begin(), w.row_ptr.end() - 1);
-    for (int e = 0; e < w.nj; ++e) w.row_ent[fill[w.jrow[e]]++] = e;
+    // the callback's entries by row, then each row's free columns once, in the order they first appear
+    std::vector<int> by_row(w.nj), fill(row_count.begin(), row_count.end() - 1);
+    for (int e = 0; e < w.nj; ++e) by_row[fill[w.jrow[e]]++] = e;
+    std::vector<int> seen(n, -1);  // CSR position of a column in the current row
+    w.csr_ptr.assign(m + 1, 0);
+    w.csr_col.clear();
+    w.csr_of.assign(w.nj, -1);
+    for (int r = 0; r < m; ++r) {
+      const int row_start = static_cast<int>(w.csr_col.size());
+      for (int p = row_count[r]; p < row_count[r + 1]; ++p) {
+        const int e = by_row[p], c = w.jcol[e];
+        if (w.fixed[c]) continue;
+        if (seen[c] < row_start) {
+          seen[c] = static_cast<int>(w.csr_col.size());
+          w.csr_col.push_back(c);
+        }
+        w.csr_of[e] = seen[c];
+      }
+      w.csr_ptr[r + 1] = static_cast<int>(w.csr_col.size());
+    }
+    w.csr_kkt.resize(w.csr_col.size());
+    for (size_t p = 0; p < w.csr_col.size(); ++p) w.csr_kkt[p] = w.kidx[w.csr_col[p]];
+    w.csr_val.assign(w.csr_col.size(), 0.0);
   }
   for (int e = 0; e < w.nh; ++e) {
     if (!global(w.hrow[e]) && !global(w.hcol[e]) && std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
   }
-  for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.isxl, &w.isxu, &w.dx, &w.dzl, &w.dzu, &w.ax, &w.azl, &w.azu})
+  for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.isxl, &w.isxu, &w.dx, &w.dzl, &w.dzu})
     v->assign(n, 0.0);
   for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.issl, &w.issu, &w.cvl, &w.cvu, &w.ds, &w.dy,
-                  &w.dvl, &w.dvu, &w.as, &w.avl, &w.avu})
+                  &w.dvl, &w.dvu})
     v->assign(m, 0.0);
   w.kkt.resize(K);
   // one block more than the stages: the globals' part of every KKT vector
@@ -304,7 +323,6 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
   w.schur_llt = Eigen::LLT<Eigen::MatrixXd>(w.ng);  // sized here: the solve allocates nothing
   w.gtmp.setZero(w.ng);
   // the KKT targets of every entry
-  using Target = typename Work::Target;
   w.fixed_diag.clear();
   for (int b = 0; b < K * NB; ++b) {
     if (!w.used[b]) w.fixed_diag.emplace_back(&w.kkt.diag(b / NB)(b % NB, b % NB), (b % NB) < NX ? 1.0 : -1.0);
@@ -319,43 +337,25 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
       w.xdiag[i] = d;
     }
   }
-  w.htgt.assign(w.nh, Target{});
+  w.htgt.assign(w.nh, nullptr);
   for (int e = 0; e < w.nh; ++e) {
     const int a = w.hrow[e], b = w.hcol[e];
     if (!w.fixed[a] && !w.fixed[b]) w.htgt[e] = w.target(w.kidx[a], w.kidx[b]);
   }
-  w.jtgt.assign(w.nj, Target{});
+  w.jtgt.assign(w.csr_col.size(), nullptr);
   w.ydiag.assign(m, nullptr);
   w.pairs.clear();
-  w.pair_ptr.assign(m + 1, 0);
-  w.free_ent.clear();
-  w.free_ptr.assign(m + 1, 0);
   for (int r = 0; r < m; ++r) {
-    const int p0 = w.row_ptr[r], p1 = w.row_ptr[r + 1];
+    const int p0 = w.csr_ptr[r], p1 = w.csr_ptr[r + 1];
     if (w.eq[r]) {
       const int Y = w.yidx[r];
       w.ydiag[r] = &w.kkt.diag(Y / NB)(Y % NB, Y % NB);
-      for (int p = p0; p < p1; ++p) {
-        const int e = w.row_ent[p];
-        if (!w.fixed[w.jcol[e]]) w.jtgt[e] = w.target(Y, w.kidx[w.jcol[e]]);
-      }
-    } else {
-      const int f0 = static_cast<int>(w.free_ent.size());
-      for (int p = p0; p < p1; ++p) {
-        if (!w.fixed[w.jcol[w.row_ent[p]]]) w.free_ent.push_back(w.row_ent[p]);
-      }
-      const int f1 = static_cast<int>(w.free_ent.size());
-      for (int p = f0; p < f1; ++p) {
-        const int Ip = w.kidx[w.jcol[w.free_ent[p]]];
-        w.pairs.push_back(w.target(Ip, Ip));
-        for (int qq = p + 1; qq < f1; ++qq) {
-          const int Iq = w.kidx[w.jcol[w.free_ent[qq]]];
-          w.pairs.push_back(Ip == Iq ? Target{w.target(Ip, Ip).a, w.target(Ip, Ip).a} : w.target(Ip, Iq));
-        }
-      }
+      for (int p = p0; p < p1; ++p) w.jtgt[p] = w.target(Y, w.csr_kkt[p]);
+      continue;
     }
-    w.free_ptr[r + 1] = static_cast<int>(w.free_ent.size());
-    w.pair_ptr[r + 1] = static_cast<int>(w.pairs.size());
+    for (int p = p0; p < p1; ++p) {
+      for (int q = p; q < p1; ++q) w.pairs.push_back(w.target(w.csr_kkt[p], w.csr_kkt[q]));
+    }
   }
   return true;
 }
@@ -527,6 +527,11 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       numerical("function evaluation failed");
       break;
     }
+    // the Jacobian's values in row order, repeated entries merged
+    std::fill(w.csr_val.begin(), w.csr_val.end(), 0.0);
+    for (int e = 0; e < w.nj; ++e) {
+      if (w.csr_of[e] >= 0) w.csr_val[w.csr_of[e]] += w.jval[e];
+    }
     timing_.eval_s += seconds(t0, clock::now());
     // slack reset: an inequality row's slack is only an auxiliary, so where g(x) itself lies inside the
     // row's bounds and no nearer to them than slack_reset times the slack's own distance, the slack moves
@@ -549,27 +554,40 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         if (w.has_gu[r]) w.ssu[r] = du;
       }
     }
-    // ---- residuals
+    // ---- residuals; in the same passes the condensation (reciprocal slacks, sigma = z / slack) and the
+    // complementarity products, the predictor's right-hand sides (cl, cu, cvl, cvu)
     for (int i = 0; i < n; ++i) w.rx[i] = w.fixed[i] ? 0 : w.grad[i] - w.zl[i] + w.zu[i];
-    for (int e = 0; e < w.nj; ++e) {
-      const int c = w.jcol[e];
-      if (!w.fixed[c]) w.rx[c] -= w.jval[e] * w.y[w.jrow[e]];
+    for (int r = 0; r < m; ++r) {
+      const double yr = w.y[r];
+      for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) w.rx[w.csr_col[p]] -= w.csr_val[p] * yr;
     }
     pinf = dinf = cinf = 0;
     double comp_sum = 0, dual_sum = 0;
-    // one bound's complementarity s z and its multiplier z, into the sums and the worst product
-    const auto complementarity = [&](double slack, double mult) {
-      const double c = slack * mult;
-      comp_sum += c;
-      cinf = std::max(cinf, c);
+    // one bound's complementarity s z, into the sums and the worst product; its reciprocal slack
+    const auto complementarity = [&](double slack, double mult, double* c, double* inv) {
+      *c = slack * mult;
+      *inv = 1 / slack;
+      comp_sum += *c;
+      cinf = std::max(cinf, *c);
       dual_sum += mult;
     };
     for (int i = 0; i < n; ++i) {
       dinf = std::max(dinf, std::fabs(w.rx[i]));
-      if (w.has_xl[i]) complementarity(w.sxl[i], w.zl[i]);
-      if (w.has_xu[i]) complementarity(w.sxu[i], w.zu[i]);
+      double sg = 0;
+      w.cl[i] = w.cu[i] = w.isxl[i] = w.isxu[i] = 0;
+      if (w.has_xl[i]) {
+        complementarity(w.sxl[i], w.zl[i], &w.cl[i], &w.isxl[i]);
+        sg += w.zl[i] * w.isxl[i];
+      }
+      if (w.has_xu[i]) {
+        complementarity(w.sxu[i], w.zu[i], &w.cu[i], &w.isxu[i]);
+        sg += w.zu[i] * w.isxu[i];
+      }
+      w.sigx[i] = sg;
     }
     for (int r = 0; r < m; ++r) {
+      double sg = 0;
+      w.cvl[r] = w.cvu[r] = w.issl[r] = w.issu[r] = 0;
       if (w.eq[r]) {
         w.rs[r] = 0;
         w.rp[r] = w.g[r] - w.gl[r];
@@ -579,9 +597,16 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         // against the slack kept apart from its bound (a slack below the bound's ulp would vanish in s - g_l)
         w.rp[r] = w.has_gl[r] ? (w.g[r] - w.gl[r]) - w.ssl[r] : w.has_gu[r] ? (w.g[r] - w.gu[r]) + w.ssu[r] : 0;
         dinf = std::max(dinf, std::fabs(w.rs[r]));
-        if (w.has_gl[r]) complementarity(w.ssl[r], w.vl[r]);
-        if (w.has_gu[r]) complementarity(w.ssu[r], w.vu[r]);
+        if (w.has_gl[r]) {
+          complementarity(w.ssl[r], w.vl[r], &w.cvl[r], &w.issl[r]);
+          sg += w.vl[r] * w.issl[r];
+        }
+        if (w.has_gu[r]) {
+          complementarity(w.ssu[r], w.vu[r], &w.cvu[r], &w.issu[r]);
+          sg += w.vu[r] * w.issu[r];
+        }
       }
+      w.sigs[r] = sg;
       pinf = std::max(pinf, std::fabs(w.rp[r]));
     }
     mu = comp_sum / ncomp;
@@ -629,9 +654,9 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         // A = J^T (v_l - v_u + y_E) + z_l - z_u and c0 = sum of multipliers times the rows' slack; A ~ 0
         // with c0 < 0 proves that no point satisfies the linearised rows, a superset of the feasible set
         std::fill(w.dx.begin(), w.dx.end(), 0.0);
-        for (int e = 0; e < w.nj; ++e) {
-          const int r = w.jrow[e];
-          w.dx[w.jcol[e]] += w.jval[e] * (w.eq[r] ? w.y[r] : w.vl[r] - w.vu[r]);
+        for (int r = 0; r < m; ++r) {
+          const double mult = w.eq[r] ? w.y[r] : w.vl[r] - w.vu[r];
+          for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) w.dx[w.csr_col[p]] += w.csr_val[p] * mult;
         }
         double amax = 0, c0 = 0;
         for (int i = 0; i < n; ++i) {
@@ -673,23 +698,6 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
 
     // ---- condensed KKT matrix
     t0 = clock::now();
-    for (int i = 0; i < n; ++i) {
-      double sg = 0;
-      // the reciprocal slacks, for both directions' multiplications
-      w.isxl[i] = w.has_xl[i] ? 1 / w.sxl[i] : 0;
-      w.isxu[i] = w.has_xu[i] ? 1 / w.sxu[i] : 0;
-      if (w.has_xl[i]) sg += w.zl[i] * w.isxl[i];
-      if (w.has_xu[i]) sg += w.zu[i] * w.isxu[i];
-      w.sigx[i] = sg;
-    }
-    for (int r = 0; r < m; ++r) {
-      double sg = 0;
-      w.issl[r] = w.has_gl[r] ? 1 / w.ssl[r] : 0;
-      w.issu[r] = w.has_gu[r] ? 1 / w.ssu[r] : 0;
-      if (w.has_gl[r]) sg += w.vl[r] * w.issl[r];
-      if (w.has_gu[r]) sg += w.vu[r] * w.issu[r];
-      w.sigs[r] = sg;
-    }
     bool factored = false;
     const int attempts = s_.nonconvex ? 40 : 8;
     for (int attempt = 0; attempt < attempts && !factored; ++attempt) {
@@ -703,25 +711,25 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         regd[w.kidx[i]] = reg_p;
       }
       for (int e = 0; e < w.nh; ++e) {
-        if (w.htgt[e].a) Work::add(w.htgt[e], w.hval[e]);
+        if (w.htgt[e]) *w.htgt[e] += w.hval[e];
       }
+      double* const* t = w.pairs.data();
       for (int r = 0; r < m; ++r) {
+        const int p0 = w.csr_ptr[r], p1 = w.csr_ptr[r + 1];
         if (w.eq[r]) {
           *w.ydiag[r] -= reg_d;
           regd[w.yidx[r]] = -reg_d;
-          for (int p = w.row_ptr[r]; p < w.row_ptr[r + 1]; ++p) {
-            const int e = w.row_ent[p];
-            if (w.jtgt[e].a) Work::add(w.jtgt[e], w.jval[e]);
-          }
+          for (int p = p0; p < p1; ++p) *w.jtgt[p] += w.csr_val[p];
           continue;
         }
         const double sg = w.sigs[r];
-        if (sg == 0) continue;
-        const typename Work::Target* t = &w.pairs[w.pair_ptr[r]];
-        const int f0 = w.free_ptr[r], f1 = w.free_ptr[r + 1];
-        for (int p = f0; p < f1; ++p) {
-          const double jp = sg * w.jval[w.free_ent[p]];
-          for (int qq = p; qq < f1; ++qq) Work::add(*t++, jp * w.jval[w.free_ent[qq]]);
+        if (sg == 0) {
+          t += (p1 - p0) * (p1 - p0 + 1) / 2;
+          continue;
+        }
+        for (int p = p0; p < p1; ++p) {
+          const double jp = sg * w.csr_val[p];
+          for (int qq = p; qq < p1; ++qq) **t++ += jp * w.csr_val[qq];
         }
       }
       auto t1 = clock::now();
@@ -765,8 +773,9 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       break;
     }
 
-    // ---- one direction for given complementarity right-hand sides (cl, cu, cvl, cvu)
-    auto direction = [&](bool refine) {
+    // ---- one direction for the complementarity right-hand sides (cl, cu, cvl, cvu) less `shift` (the
+    // centring target), with the longest steps that keep the fraction `tau` to the boundary
+    auto direction = [&](bool refine, double shift, double tau, double* ap, double* ad) {
       auto ts = clock::now();
       double* rhs = w.flat(w.rhs);
       std::fill(rhs, rhs + (K + 1) * NB, 0.0);
@@ -776,24 +785,18 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
           continue;
         }
         double qr = -w.rs[r];
-        if (w.has_gl[r]) qr -= w.cvl[r] * w.issl[r];
-        if (w.has_gu[r]) qr += w.cvu[r] * w.issu[r];
+        if (w.has_gl[r]) qr -= (w.cvl[r] - shift) * w.issl[r];
+        if (w.has_gu[r]) qr += (w.cvu[r] - shift) * w.issu[r];
         w.q[r] = qr;
+        const double cr = qr - w.sigs[r] * w.rp[r];
+        for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) rhs[w.csr_kkt[p]] += w.csr_val[p] * cr;
       }
       for (int i = 0; i < n; ++i) {
         if (w.fixed[i]) continue;
         double v = -w.rx[i];
-        if (w.has_xl[i]) v -= w.cl[i] * w.isxl[i];
-        if (w.has_xu[i]) v += w.cu[i] * w.isxu[i];
+        if (w.has_xl[i]) v -= (w.cl[i] - shift) * w.isxl[i];
+        if (w.has_xu[i]) v += (w.cu[i] - shift) * w.isxu[i];
         rhs[w.kidx[i]] += v;
-      }
-      for (int r = 0; r < m; ++r) {
-        if (w.eq[r]) continue;
-        const double cr = w.q[r] - w.sigs[r] * w.rp[r];
-        for (int p = w.free_ptr[r]; p < w.free_ptr[r + 1]; ++p) {
-          const int e = w.free_ent[p];
-          rhs[w.kidx[w.jcol[e]]] += w.jval[e] * cr;
-        }
       }
       for (int k = 0; k <= K; ++k) w.sol[k] = w.rhs[k];
       w.solve(w.sol.data());
@@ -814,60 +817,50 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
         ++timing_.solves;
         for (int k = 0; k <= K; ++k) w.sol[k] += w.corr[k];
       }
+      // the rest of the direction, row by row and variable by variable, with the step lengths
       const double* sol = w.flat(w.sol);
-      for (int i = 0; i < n; ++i) w.dx[i] = w.fixed[i] ? 0 : sol[w.kidx[i]];
-      // row by row: one accumulator per row instead of a store-to-load chain through ds
-      for (int r = 0; r < m; ++r) {
-        double acc = 0;
-        if (!w.eq[r]) {
-          acc = w.rp[r];
-          for (int p = w.row_ptr[r]; p < w.row_ptr[r + 1]; ++p) {
-            const int e = w.row_ent[p];
-            acc += w.jval[e] * w.dx[w.jcol[e]];
-          }
-        }
-        w.ds[r] = acc;
-      }
+      double a = 1, b = 1;
       for (int r = 0; r < m; ++r) {
         if (w.eq[r]) {
+          w.ds[r] = 0;
           w.dy[r] = -sol[w.yidx[r]];
           w.dvl[r] = w.dvu[r] = 0;
           continue;
         }
-        w.dy[r] = w.q[r] - w.sigs[r] * w.ds[r];
-        w.dvl[r] = w.has_gl[r] ? -(w.cvl[r] + w.vl[r] * w.ds[r]) * w.issl[r] : 0;
-        w.dvu[r] = w.has_gu[r] ? -(w.cvu[r] - w.vu[r] * w.ds[r]) * w.issu[r] : 0;
-      }
-      for (int i = 0; i < n; ++i) {
-        w.dzl[i] = w.has_xl[i] ? -(w.cl[i] + w.zl[i] * w.dx[i]) * w.isxl[i] : 0;
-        w.dzu[i] = w.has_xu[i] ? -(w.cu[i] - w.zu[i] * w.dx[i]) * w.isxu[i] : 0;
-      }
-      timing_.solve_s += seconds(ts, clock::now());
-    };
-    auto stepLengths = [&](double tau, double* ap, double* ad) {
-      double a = 1, b = 1;
-      for (int i = 0; i < n; ++i) {
-        if (w.has_xl[i]) {
-          a = stepTo(w.sxl[i], w.dx[i], tau, a);
-          b = stepTo(w.zl[i], w.dzl[i], tau, b);
-        }
-        if (w.has_xu[i]) {
-          a = stepTo(w.sxu[i], -w.dx[i], tau, a);
-          b = stepTo(w.zu[i], w.dzu[i], tau, b);
-        }
-      }
-      for (int r = 0; r < m; ++r) {
+        double dsr = w.rp[r];
+        for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) dsr += w.csr_val[p] * sol[w.csr_kkt[p]];
+        w.ds[r] = dsr;
+        w.dy[r] = w.q[r] - w.sigs[r] * dsr;
+        w.dvl[r] = w.dvu[r] = 0;
         if (w.has_gl[r]) {
-          a = stepTo(w.ssl[r], w.ds[r], tau, a);
+          w.dvl[r] = -((w.cvl[r] - shift) + w.vl[r] * dsr) * w.issl[r];
+          a = stepTo(w.ssl[r], dsr, tau, a);
           b = stepTo(w.vl[r], w.dvl[r], tau, b);
         }
         if (w.has_gu[r]) {
-          a = stepTo(w.ssu[r], -w.ds[r], tau, a);
+          w.dvu[r] = -((w.cvu[r] - shift) - w.vu[r] * dsr) * w.issu[r];
+          a = stepTo(w.ssu[r], -dsr, tau, a);
           b = stepTo(w.vu[r], w.dvu[r], tau, b);
+        }
+      }
+      for (int i = 0; i < n; ++i) {
+        const double dxi = w.fixed[i] ? 0 : sol[w.kidx[i]];
+        w.dx[i] = dxi;
+        w.dzl[i] = w.dzu[i] = 0;
+        if (w.has_xl[i]) {
+          w.dzl[i] = -((w.cl[i] - shift) + w.zl[i] * dxi) * w.isxl[i];
+          a = stepTo(w.sxl[i], dxi, tau, a);
+          b = stepTo(w.zl[i], w.dzl[i], tau, b);
+        }
+        if (w.has_xu[i]) {
+          w.dzu[i] = -((w.cu[i] - shift) - w.zu[i] * dxi) * w.isxu[i];
+          a = stepTo(w.sxu[i], -dxi, tau, a);
+          b = stepTo(w.zu[i], w.dzu[i], tau, b);
         }
       }
       *ap = a;
       *ad = b;
+      timing_.solve_s += seconds(ts, clock::now());
     };
 
     double ap = 1, ad = 1, sigma = 0;
@@ -878,66 +871,51 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       auto barrierError = [&]() {
         double e = 0;
         for (int i = 0; i < n; ++i) {
-          if (w.has_xl[i]) e = std::max(e, std::fabs(w.sxl[i] * w.zl[i] - mu_b));
-          if (w.has_xu[i]) e = std::max(e, std::fabs(w.sxu[i] * w.zu[i] - mu_b));
+          if (w.has_xl[i]) e = std::max(e, std::fabs(w.cl[i] - mu_b));
+          if (w.has_xu[i]) e = std::max(e, std::fabs(w.cu[i] - mu_b));
         }
         for (int r = 0; r < m; ++r) {
-          if (w.has_gl[r]) e = std::max(e, std::fabs(w.ssl[r] * w.vl[r] - mu_b));
-          if (w.has_gu[r]) e = std::max(e, std::fabs(w.ssu[r] * w.vu[r] - mu_b));
+          if (w.has_gl[r]) e = std::max(e, std::fabs(w.cvl[r] - mu_b));
+          if (w.has_gu[r]) e = std::max(e, std::fabs(w.cvu[r] - mu_b));
         }
         return std::max({res.dual_infeasibility, pinf, e / sc});
       };
       const double mu_min = 0.1 * s_.tol;
       while (mu_b > mu_min && barrierError() <= 10 * mu_b) mu_b = std::max(mu_min, std::min(0.2 * mu_b, std::pow(mu_b, 1.5)));
       sigma = mu_b;
-      for (int i = 0; i < n; ++i) {
-        w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] - mu_b : 0;
-        w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] - mu_b : 0;
-      }
-      for (int r = 0; r < m; ++r) {
-        w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] - mu_b : 0;
-        w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] - mu_b : 0;
-      }
-      direction(true);
-      stepLengths(std::min(std::max(0.99, 1 - mu_b), 1 - 1e-10), &ap, &ad);
+      direction(true, mu_b, std::min(std::max(0.99, 1 - mu_b), 1 - 1e-10), &ap, &ad);
     } else {
-      // ---- predictor (affine scaling)
-      for (int i = 0; i < n; ++i) {
-        w.cl[i] = w.has_xl[i] ? w.sxl[i] * w.zl[i] : 0;
-        w.cu[i] = w.has_xu[i] ? w.sxu[i] * w.zu[i] : 0;
-      }
-      for (int r = 0; r < m; ++r) {
-        w.cvl[r] = w.has_gl[r] ? w.ssl[r] * w.vl[r] : 0;
-        w.cvu[r] = w.has_gu[r] ? w.ssu[r] * w.vu[r] : 0;
-      }
-      direction(false);
-      stepLengths(1.0, &ap, &ad);
+      // ---- predictor (affine scaling), on the products themselves
+      direction(false, 0.0, 1.0, &ap, &ad);
+      // mu after the predictor's step; the corrector's right-hand sides gain its second-order terms
       double mu_aff = 0;
       for (int i = 0; i < n; ++i) {
-        if (w.has_xl[i]) mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);
-        if (w.has_xu[i]) mu_aff += (w.sxu[i] - ap * w.dx[i]) * (w.zu[i] + ad * w.dzu[i]);
+        if (w.has_xl[i]) {
+          mu_aff += (w.sxl[i] + ap * w.dx[i]) * (w.zl[i] + ad * w.dzl[i]);
+          w.cl[i] += w.dx[i] * w.dzl[i];
+        }
+        if (w.has_xu[i]) {
+          mu_aff += (w.sxu[i] - ap * w.dx[i]) * (w.zu[i] + ad * w.dzu[i]);
+          w.cu[i] -= w.dx[i] * w.dzu[i];
+        }
       }
       for (int r = 0; r < m; ++r) {
-        if (w.has_gl[r]) mu_aff += (w.ssl[r] + ap * w.ds[r]) * (w.vl[r] + ad * w.dvl[r]);
-        if (w.has_gu[r]) mu_aff += (w.ssu[r] - ap * w.ds[r]) * (w.vu[r] + ad * w.dvu[r]);
+        if (w.has_gl[r]) {
+          mu_aff += (w.ssl[r] + ap * w.ds[r]) * (w.vl[r] + ad * w.dvl[r]);
+          w.cvl[r] += w.ds[r] * w.dvl[r];
+        }
+        if (w.has_gu[r]) {
+          mu_aff += (w.ssu[r] - ap * w.ds[r]) * (w.vu[r] + ad * w.dvu[r]);
+          w.cvu[r] -= w.ds[r] * w.dvu[r];
+        }
       }
       mu_aff /= ncomp;
       sigma = std::clamp(std::pow(mu_aff / std::max(mu, 1e-300), 3), 0.0, 1.0);
       // no closer to the boundary than the tolerance asks for: the KKT matrix degenerates as mu -> 0
       const double target = std::max(sigma * mu, 1e-3 * s_.tol);
-      // ---- corrector: centring plus the second-order term of the predictor
-      for (int i = 0; i < n; ++i) {
-        if (w.has_xl[i]) w.cl[i] += w.dx[i] * w.dzl[i] - target;
-        if (w.has_xu[i]) w.cu[i] += -w.dx[i] * w.dzu[i] - target;
-      }
-      for (int r = 0; r < m; ++r) {
-        if (w.has_gl[r]) w.cvl[r] += w.ds[r] * w.dvl[r] - target;
-        if (w.has_gu[r]) w.cvu[r] += -w.ds[r] * w.dvu[r] - target;
-      }
-      direction(true);
-      // fraction to the boundary, as IPOPT's max(0.99, 1 - mu), but never onto it
-      const double tau = std::min(std::max(0.99, 1 - mu), 1 - 1e-10);
-      stepLengths(tau, &ap, &ad);
+      // ---- corrector: centring plus the second-order term of the predictor; fraction to the boundary as
+      // IPOPT's max(0.99, 1 - mu), but never onto it
+      direction(true, target, std::min(std::max(0.99, 1 - mu), 1 - 1e-10), &ap, &ad);
     }
     ap_hist[it % 6] = ap;
     if (s_.print_level > 0) {
