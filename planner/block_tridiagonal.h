@@ -41,6 +41,7 @@ class BlockTridiagonalLdlt {
     l_.assign(blocks, Block::Zero());
     c_.assign(blocks > 0 ? blocks - 1 : 0, CouplingBlock::Zero());
     perm_.assign(blocks, Perm{});
+    dinv_.assign(blocks, Vec::Zero());
   }
   int blocks() const { return static_cast<int>(a_.size()); }
   /// Zeroes the diagonal blocks and the coupled rows of the sub-diagonal blocks (the others stay zero).
@@ -114,7 +115,7 @@ class BlockTridiagonalLdlt {
     perturbed_ = 0;
     Block s = a_[0];
     for (int k = 0; k < nb; ++k) {
-      if (!ldlInPlace(&s, &perm_[k], positive)) return false;
+      if (!ldlInPlace(&s, &perm_[k], &dinv_[k], positive)) return false;
       l_[k] = s;
       if (k + 1 == nb) break;
       // W^T = L^{-1} P B^T (NB x C), F = W D^{-1}, S_{k+1} = A_{k+1} - W D^{-1} W^T on the first C slots
@@ -126,7 +127,7 @@ class BlockTridiagonalLdlt {
         for (int i = j + 1; i < NB; ++i) wt.row(i) -= s(i, j) * wt.row(j);
       }
       Coupling ft;
-      for (int i = 0; i < NB; ++i) ft.row(i) = wt.row(i) / s(i, i);
+      for (int i = 0; i < NB; ++i) ft.row(i) = wt.row(i) * dinv_[k](i);
       c_[k].template topRows<C>() = ft.transpose();
       s = a_[k + 1];
       s.template topLeftCorner<C, C>() -= ft.transpose().lazyProduct(wt);
@@ -155,10 +156,11 @@ class BlockTridiagonalLdlt {
     // diagonal and backward: x_k = P_k^T L_k^{-T} (D_k^{-1} y_k - F_k^T x_{k+1})
     for (int k = nb - 1; k >= 0; --k) {
       const Block& l = l_[k];
-      Vec y = x[k].cwiseQuotient(l.diagonal());
+      Vec y = x[k].cwiseProduct(dinv_[k]);
       if (k + 1 < nb) y -= c_[k].template topRows<C>().transpose().lazyProduct(x[k + 1].template head<C>());
-      for (int j = NB - 1; j >= 0; --j) {
-        for (int i = j + 1; i < NB; ++i) y(j) -= l(i, j) * y(i);
+      // column by column of L^T (row i of L): independent updates instead of one dot product's chain
+      for (int i = NB - 1; i > 0; --i) {
+        for (int j = 0; j < i; ++j) y(j) -= l(i, j) * y(i);
       }
       for (int i = 0; i < NB; ++i) x[k](perm_[k][i]) = y(i);
     }
@@ -167,7 +169,7 @@ class BlockTridiagonalLdlt {
   // dense LDL^T with symmetric diagonal pivoting (largest remaining diagonal first, so that the huge
   // entries of active constraints are eliminated before the small ones they would swamp): P S P^T = L D L^T,
   // L unit lower in the strict lower part, D on the diagonal, the permutation in `perm`
-  bool ldlInPlace(Block* sp, Perm* perm, int positive) {
+  bool ldlInPlace(Block* sp, Perm* perm, Vec* dinv_out, int positive) {
     Block& s = *sp;
     for (int i = 0; i < NB; ++i) (*perm)[i] = i;
     for (int t = 0; t < NB; ++t) {
@@ -192,12 +194,15 @@ class BlockTridiagonalLdlt {
         s(t, t) = d;
         ++perturbed_;
       }
-      // the trailing block in both triangles (the next swaps read rows and columns); column t becomes L
+      // the trailing block in both triangles (the next swaps read rows and columns); column t becomes L.
+      // One division per pivot: a division costs as much as a dozen multiplications
+      const double dinv = 1 / d;
+      (*dinv_out)(t) = dinv;
       for (int j = t + 1; j < NB; ++j) {
-        const double ljd = s(t, j) / d;
+        const double ljd = s(t, j) * dinv;
         for (int i = t + 1; i < NB; ++i) s(i, j) -= s(i, t) * ljd;
       }
-      for (int i = t + 1; i < NB; ++i) s(i, t) /= d;
+      for (int i = t + 1; i < NB; ++i) s(i, t) *= dinv;
     }
     return true;
   }
@@ -207,6 +212,7 @@ class BlockTridiagonalLdlt {
   Blocks a_, b_, l_;
   std::vector<CouplingBlock, Eigen::aligned_allocator<CouplingBlock>> c_;
   std::vector<Perm> perm_;
+  Vecs dinv_;  // 1 / D_k
   int coupled_ = NB;
   int perturbed_ = 0;
 };

@@ -80,6 +80,7 @@ class TubeNlp : public Ipopt::TNLP {
   int n_, nv_, nr_, nnz_j_, nnz_h_;
   double m_scale_, obj_scale_;
   std::vector<double> c_, w_;          // (N) delta_k/(m E_k); objective weights delta_k / sqrt(E_k)
+  std::vector<double> cos_g0_, sin_g0_;  // (N) of the reference gamma_k of (37)
   std::vector<double> box_lo_, box_hi_;  // (N) alpha box of the cell vertices
   TubeWarmStart result_;
   std::vector<double> g_;

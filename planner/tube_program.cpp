@@ -22,35 +22,36 @@ namespace {
 constexpr double kInf = 1e20;  // IPOPT treats |bound| >= 1e19 as no bound
 constexpr double kDeg = 180.0 / M_PI;
 
-// upper-bound map of (36) at vertex v: v + c [G(a) - H_lin(a) - m g cos v], a = i - v
-struct UpperTerm {
-  double val, di, dv, dii, div, dvv;
+// The tube maps (36)-(37) at a vertex v with alpha = i - v, as a value and its slopes with respect to
+// (v, i) at fixed alpha; each takes the trigonometric values it needs from the caller, which computes
+// each once (these sines and cosines were most of the evaluation's time)
+struct TermSlopes {
+  double di, dv;
 };
-UpperTerm upperTerm(const Quadratic& g, const Quadratic& h, double c, double mg, double v, double i) {
+
+// upper-bound map of (36): v + c [G(a) - H_lin(a) - m g cos v]; cos_v = cos v
+double upperValue(const Quadratic& g, const Quadratic& h, double c, double mg, double v, double i, double cos_v) {
+  const double d = (i - v) - g.a0;
+  return v + c * ((g.c0 - h.c0) + (g.c1 - h.c1) * d + g.c2 * d * d - mg * cos_v);
+}
+// its slopes; sin_v = sin v
+TermSlopes upperSlopes(const Quadratic& g, const Quadratic& h, double c, double mg, double v, double i, double sin_v) {
   const double d = (i - v) - g.a0;
   const double s1 = g.c1 - h.c1;
-  UpperTerm t;
-  t.val = v + c * ((g.c0 - h.c0) + s1 * d + g.c2 * d * d - mg * std::cos(v));
-  t.di = c * (s1 + 2 * g.c2 * d);
-  t.dv = 1 + c * (-s1 - 2 * g.c2 * d + mg * std::sin(v));
-  t.dii = 2 * c * g.c2;
-  t.div = -2 * c * g.c2;
-  t.dvv = 2 * c * g.c2 + c * mg * std::cos(v);
-  return t;
+  return {c * (s1 + 2 * g.c2 * d), 1 + c * (-s1 - 2 * g.c2 * d + mg * sin_v)};
 }
 
-// lower-bound map of (37) at vertex v: v + c [G_lin(a) - H(a) - m g cos g0 + m g sin g0 (v - g0)]
-UpperTerm lowerTerm(const Quadratic& g, const Quadratic& h, double c, double mg, double g0, double v, double i) {
+// lower-bound map of (37): v + c [G_lin(a) - H(a) - m g cos g0 + m g sin g0 (v - g0)]; cos_g0, sin_g0 of the
+// reference g0
+double lowerValue(const Quadratic& g, const Quadratic& h, double c, double mg, double g0, double v, double i,
+                  double cos_g0, double sin_g0) {
+  const double d = (i - v) - g.a0;
+  return v + c * ((g.c0 - h.c0) + (g.c1 - h.c1) * d - h.c2 * d * d - mg * cos_g0 + mg * sin_g0 * (v - g0));
+}
+TermSlopes lowerSlopes(const Quadratic& g, const Quadratic& h, double c, double mg, double v, double i, double sin_g0) {
   const double d = (i - v) - g.a0;
   const double s1 = g.c1 - h.c1;
-  UpperTerm t;
-  t.val = v + c * ((g.c0 - h.c0) + s1 * d - h.c2 * d * d - mg * std::cos(g0) + mg * std::sin(g0) * (v - g0));
-  t.di = c * (s1 - 2 * h.c2 * d);
-  t.dv = 1 + c * (-s1 + 2 * h.c2 * d + mg * std::sin(g0));
-  t.dii = -2 * c * h.c2;
-  t.div = 2 * c * h.c2;
-  t.dvv = -2 * c * h.c2;
-  return t;
+  return {c * (s1 - 2 * h.c2 * d), 1 + c * (-s1 + 2 * h.c2 * d + mg * sin_g0)};
 }
 
 }  // namespace
@@ -65,12 +66,16 @@ TubeNlp::TubeNlp(const AircraftParams& p, const TubeProblem& prob, const TubeSet
   m_scale_ = std::max(std::fabs(p.torque_min), std::fabs(p.torque_max));
   c_.resize(n_);
   w_.resize(n_);
+  cos_g0_.resize(n_);
+  sin_g0_.resize(n_);
   box_lo_.resize(n_);
   box_hi_.resize(n_);
   double wsum = 0;
   const double lam = p.lambda(), r = std::sqrt(1 + lam * lam), phi = std::atan(lam);
   for (int k = 0; k < n_; ++k) {
     c_[k] = prob.delta[k] / (p.mass * prob.energy[k]);
+    cos_g0_[k] = std::cos(prob.gamma_guess[k]);
+    sin_g0_[k] = std::sin(prob.gamma_guess[k]);
     w_[k] = prob.delta[k] / std::sqrt(prob.energy[k]);
     wsum += w_[k];
     box_lo_[k] = prob.alpha_lo[k];
@@ -212,13 +217,14 @@ bool TubeNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, I
     const double i1 = x[iw(k + 1)];
     const Quadratic& qg = prob_.g[k];
     const Quadratic& qh = prob_.h[k];
-    const double g0 = prob_.gamma_guess[k];
+    const double g0 = prob_.gamma_guess[k], cg0 = cos_g0_[k], sg0 = sin_g0_[k];
+    const double vh = i - ah, vl = i - al;
     g[r + 0] = i1 - i - prob_.delta[k] * x[zeta(k)];
     g[r + 1] = x[zeta(k + 1)] - dec * x[zeta(k)] - b * x[u(k)];
-    g[r + 2] = i1 - x[aLo(k + 1)] - upperTerm(qg, qh, c_[k], mg, i - ah, i).val;
-    g[r + 3] = i1 - x[aLo(k + 1)] - upperTerm(qg, qh, c_[k], mg, i - al, i).val;
-    g[r + 4] = lowerTerm(qg, qh, c_[k], mg, g0, i - ah, i).val - i1 + x[aHi(k + 1)];
-    g[r + 5] = lowerTerm(qg, qh, c_[k], mg, g0, i - al, i).val - i1 + x[aHi(k + 1)];
+    g[r + 2] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vh, i, std::cos(vh));
+    g[r + 3] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vl, i, std::cos(vl));
+    g[r + 4] = lowerValue(qg, qh, c_[k], mg, g0, vh, i, cg0, sg0) - i1 + x[aHi(k + 1)];
+    g[r + 5] = lowerValue(qg, qh, c_[k], mg, g0, vl, i, cg0, sg0) - i1 + x[aHi(k + 1)];
     g[r + 6] = x[theta(k)] - i + al;
     g[r + 7] = x[theta(k)] + i - ah;
   }
@@ -252,12 +258,12 @@ bool TubeNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Inde
     const double i = x[iw(k)], al = x[aLo(k)], ah = x[aHi(k)];
     const Quadratic& qg = prob_.g[k];
     const Quadratic& qh = prob_.h[k];
-    const double g0 = prob_.gamma_guess[k];
-    // upperTerm's derivatives are with respect to (v, i) at fixed alpha = i - v; convert to (i, alpha)
-    const UpperTerm uh = upperTerm(qg, qh, c_[k], mg, i - ah, i);
-    const UpperTerm ul = upperTerm(qg, qh, c_[k], mg, i - al, i);
-    const UpperTerm lh = lowerTerm(qg, qh, c_[k], mg, g0, i - ah, i);
-    const UpperTerm ll = lowerTerm(qg, qh, c_[k], mg, g0, i - al, i);
+    const double sg0 = sin_g0_[k], vh = i - ah, vl = i - al;
+    // the slopes are with respect to (v, i) at fixed alpha = i - v; convert to (i, alpha)
+    const TermSlopes uh = upperSlopes(qg, qh, c_[k], mg, vh, i, std::sin(vh));
+    const TermSlopes ul = upperSlopes(qg, qh, c_[k], mg, vl, i, std::sin(vl));
+    const TermSlopes lh = lowerSlopes(qg, qh, c_[k], mg, vh, i, sg0);
+    const TermSlopes ll = lowerSlopes(qg, qh, c_[k], mg, vl, i, sg0);
     // with v = i - a: d/di = dv + di_partial, d/da = -dv
     const double vals[28] = {1, -1, -prob_.delta[k],
                              1, -dec, -b,
@@ -581,10 +587,11 @@ void tightTube(const AircraftParams& p, const TubeProblem& prob, const std::vect
   for (size_t k = 0; k < n; ++k) {
     const double c = prob.delta[k] / (p.mass * prob.energy[k]);
     const double vl = (*gamma_lo)[k], vu = (*gamma_hi)[k];
-    (*gamma_hi)[k + 1] = std::max(upperTerm(prob.g[k], prob.h[k], c, mg, vl, iw[k]).val,
-                                  upperTerm(prob.g[k], prob.h[k], c, mg, vu, iw[k]).val);
-    (*gamma_lo)[k + 1] = std::min(lowerTerm(prob.g[k], prob.h[k], c, mg, prob.gamma_guess[k], vl, iw[k]).val,
-                                  lowerTerm(prob.g[k], prob.h[k], c, mg, prob.gamma_guess[k], vu, iw[k]).val);
+    const double g0 = prob.gamma_guess[k], cg0 = std::cos(g0), sg0 = std::sin(g0);
+    (*gamma_hi)[k + 1] = std::max(upperValue(prob.g[k], prob.h[k], c, mg, vl, iw[k], std::cos(vl)),
+                                  upperValue(prob.g[k], prob.h[k], c, mg, vu, iw[k], std::cos(vu)));
+    (*gamma_lo)[k + 1] = std::min(lowerValue(prob.g[k], prob.h[k], c, mg, g0, vl, iw[k], cg0, sg0),
+                                  lowerValue(prob.g[k], prob.h[k], c, mg, g0, vu, iw[k], cg0, sg0));
   }
 }
 
