@@ -50,13 +50,19 @@ struct StructuredIpm<NX, NE>::Work {
   std::vector<int> csr_kkt;   // (nnz) its KKT index
   std::vector<int> csr_of;    // (nj) position of callback entry e, -1 in a fixed column
   std::vector<double> csr_val;  // (nnz) the values of the last evaluation
+  // the same entries by column, so that the products J^T v are sums per variable, not chains of stores:
+  // column i holds csc_ptr[i] .. csc_ptr[i + 1] - 1
+  std::vector<int> csc_ptr;     // (n + 1)
+  std::vector<int> csc_row;     // (nnz) row
+  std::vector<int> csc_of;      // (nnz) CSC position of CSR position p
+  std::vector<double> csc_val;  // (nnz)
   // iterate
   std::vector<double> x, s, y, zl, zu, vl, vu;
   std::vector<double> sxl, sxu, ssl, ssu;  // slacks to the bounds, kept apart from x and s
   // residuals and evaluations
   std::vector<double> grad, g, rx, rs, rp, lam;
   // condensation and directions
-  std::vector<double> sigx, sigs, q, cl, cu, cvl, cvu, isxl, isxu, issl, issu;
+  std::vector<double> sigx, sigs, q, cr, cl, cu, cvl, cvu, isxl, isxu, issl, issu;
   std::vector<double> dx, ds, dy, dzl, dzu, dvl, dvu;
   typename Kkt::Vecs rhs, sol, res, corr, regd;
   Kkt kkt;
@@ -305,13 +311,28 @@ bool StructuredIpm<NX, NE>::setup(StageProgram& prog, std::string* error) {
     w.csr_kkt.resize(w.csr_col.size());
     for (size_t p = 0; p < w.csr_col.size(); ++p) w.csr_kkt[p] = w.kidx[w.csr_col[p]];
     w.csr_val.assign(w.csr_col.size(), 0.0);
+    const int nnz = static_cast<int>(w.csr_col.size());
+    w.csc_ptr.assign(n + 1, 0);
+    for (int c : w.csr_col) ++w.csc_ptr[c + 1];
+    for (int i = 0; i < n; ++i) w.csc_ptr[i + 1] += w.csc_ptr[i];
+    std::vector<int> next(w.csc_ptr.begin(), w.csc_ptr.end() - 1);
+    w.csc_row.resize(nnz);
+    w.csc_of.resize(nnz);
+    for (int r = 0; r < m; ++r) {
+      for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) {
+        const int at = next[w.csr_col[p]]++;
+        w.csc_row[at] = r;
+        w.csc_of[p] = at;
+      }
+    }
+    w.csc_val.assign(nnz, 0.0);
   }
   for (int e = 0; e < w.nh; ++e) {
     if (!global(w.hrow[e]) && !global(w.hcol[e]) && std::abs(vst[w.hrow[e]] - vst[w.hcol[e]]) > 1) return fail("Hessian couples stages that are not neighbours");
   }
   for (auto* v : {&w.x, &w.sxl, &w.sxu, &w.zl, &w.zu, &w.grad, &w.rx, &w.sigx, &w.cl, &w.cu, &w.isxl, &w.isxu, &w.dx, &w.dzl, &w.dzu})
     v->assign(n, 0.0);
-  for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.issl, &w.issu, &w.cvl, &w.cvu, &w.ds, &w.dy,
+  for (auto* v : {&w.s, &w.ssl, &w.ssu, &w.y, &w.vl, &w.vu, &w.g, &w.rs, &w.rp, &w.lam, &w.sigs, &w.q, &w.cr, &w.issl, &w.issu, &w.cvl, &w.cvu, &w.ds, &w.dy,
                   &w.dvl, &w.dvu})
     v->assign(m, 0.0);
   w.kkt.resize(K);
@@ -532,6 +553,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     for (int e = 0; e < w.nj; ++e) {
       if (w.csr_of[e] >= 0) w.csr_val[w.csr_of[e]] += w.jval[e];
     }
+    for (size_t p = 0; p < w.csr_val.size(); ++p) w.csc_val[w.csc_of[p]] = w.csr_val[p];
     timing_.eval_s += seconds(t0, clock::now());
     // slack reset: an inequality row's slack is only an auxiliary, so where g(x) itself lies inside the
     // row's bounds and no nearer to them than slack_reset times the slack's own distance, the slack moves
@@ -556,10 +578,10 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     }
     // ---- residuals; in the same passes the condensation (reciprocal slacks, sigma = z / slack) and the
     // complementarity products, the predictor's right-hand sides (cl, cu, cvl, cvu)
-    for (int i = 0; i < n; ++i) w.rx[i] = w.fixed[i] ? 0 : w.grad[i] - w.zl[i] + w.zu[i];
-    for (int r = 0; r < m; ++r) {
-      const double yr = w.y[r];
-      for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) w.rx[w.csr_col[p]] -= w.csr_val[p] * yr;
+    for (int i = 0; i < n; ++i) {
+      double v = w.fixed[i] ? 0 : w.grad[i] - w.zl[i] + w.zu[i];
+      for (int j = w.csc_ptr[i]; j < w.csc_ptr[i + 1]; ++j) v -= w.csc_val[j] * w.y[w.csc_row[j]];
+      w.rx[i] = v;
     }
     pinf = dinf = cinf = 0;
     double comp_sum = 0, dual_sum = 0;
@@ -782,21 +804,22 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       for (int r = 0; r < m; ++r) {
         if (w.eq[r]) {
           rhs[w.yidx[r]] = -w.rp[r];
+          w.cr[r] = 0;  // an equality's row is in the KKT matrix, not condensed
           continue;
         }
         double qr = -w.rs[r];
         if (w.has_gl[r]) qr -= (w.cvl[r] - shift) * w.issl[r];
         if (w.has_gu[r]) qr += (w.cvu[r] - shift) * w.issu[r];
         w.q[r] = qr;
-        const double cr = qr - w.sigs[r] * w.rp[r];
-        for (int p = w.csr_ptr[r]; p < w.csr_ptr[r + 1]; ++p) rhs[w.csr_kkt[p]] += w.csr_val[p] * cr;
+        w.cr[r] = qr - w.sigs[r] * w.rp[r];
       }
       for (int i = 0; i < n; ++i) {
         if (w.fixed[i]) continue;
         double v = -w.rx[i];
         if (w.has_xl[i]) v -= (w.cl[i] - shift) * w.isxl[i];
         if (w.has_xu[i]) v += (w.cu[i] - shift) * w.isxu[i];
-        rhs[w.kidx[i]] += v;
+        for (int j = w.csc_ptr[i]; j < w.csc_ptr[i + 1]; ++j) v += w.csc_val[j] * w.cr[w.csc_row[j]];
+        rhs[w.kidx[i]] = v;
       }
       for (int k = 0; k <= K; ++k) w.sol[k] = w.rhs[k];
       w.solve(w.sol.data());
