@@ -584,7 +584,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
       w.rx[i] = v;
     }
     pinf = dinf = cinf = 0;
-    double comp_sum = 0, dual_sum = 0;
+    double comp_sum = 0, dual_sum = 0, nu = 0, gmax = 1;
     // one bound's complementarity s z, into the sums and the worst product; its reciprocal slack
     const auto complementarity = [&](double slack, double mult, double* c, double* inv) {
       *c = slack * mult;
@@ -595,6 +595,8 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     };
     for (int i = 0; i < n; ++i) {
       dinf = std::max(dinf, std::fabs(w.rx[i]));
+      nu = std::max({nu, w.zl[i], w.zu[i]});
+      gmax = std::max(gmax, std::fabs(w.grad[i]));
       double sg = 0;
       w.cl[i] = w.cu[i] = w.isxl[i] = w.isxu[i] = 0;
       if (w.has_xl[i]) {
@@ -609,6 +611,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     }
     for (int r = 0; r < m; ++r) {
       double sg = 0;
+      nu = std::max({nu, std::fabs(w.y[r]), w.vl[r], w.vu[r]});
       w.cvl[r] = w.cvu[r] = w.issl[r] = w.issu[r] = 0;
       if (w.eq[r]) {
         w.rs[r] = 0;
@@ -666,12 +669,7 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     bool weak_certificate = false;
     // ---- infeasibility: diverging multipliers that certify (Farkas) the linearised rows empty
     {
-      double nu = 0, gmax = 1;
-      for (int i = 0; i < n; ++i) {
-        nu = std::max({nu, w.zl[i], w.zu[i]});
-        gmax = std::max(gmax, std::fabs(w.grad[i]));
-      }
-      for (int r = 0; r < m; ++r) nu = std::max({nu, std::fabs(w.y[r]), w.vl[r], w.vu[r]});
+      // nu, the largest multiplier, and gmax, the largest gradient entry (at least 1), came with the residuals
       if (nu > s_.infeasible_dual * gmax) {
         // A = J^T (v_l - v_u + y_E) + z_l - z_u and c0 = sum of multipliers times the rows' slack; A ~ 0
         // with c0 < 0 proves that no point satisfies the linearised rows, a superset of the feasible set

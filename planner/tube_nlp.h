@@ -1,6 +1,7 @@
 // Internal: the IPOPT formulation of P2-double-dagger, exposed for the derivative tests.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include <IpTNLP.hpp>
@@ -82,6 +83,15 @@ class TubeNlp : public Ipopt::TNLP {
   std::vector<double> c_, w_;          // (N) delta_k/(m E_k); objective weights delta_k / sqrt(E_k)
   std::vector<double> cos_g0_, sin_g0_;  // (N) of the reference gamma_k of (37)
   std::vector<double> box_lo_, box_hi_;  // (N) alpha box of the cell vertices
+  // step k's vertex angles v = i_w - alpha at the lower and upper alpha, with their cosines and sines, for the
+  // last (i_w, alpha_lo, alpha_hi) they were computed at: the rows, the Jacobian and the Hessian at one point
+  // share them (the trigonometry was most of the evaluation)
+  struct VertexTrig {
+    double i = NAN, al = NAN, ah = NAN;  // NaN: never computed
+    double cos_l = 0, sin_l = 0, cos_h = 0, sin_h = 0;
+  };
+  std::vector<VertexTrig> trig_;  // (N)
+  const VertexTrig& vertexTrig(int k, double i, double al, double ah);
   TubeWarmStart result_;
   std::vector<double> g_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;

@@ -67,6 +67,7 @@ TubeNlp::TubeNlp(const AircraftParams& p, const TubeProblem& prob, const TubeSet
   c_.resize(n_);
   w_.resize(n_);
   cos_g0_.resize(n_);
+  trig_.assign(n_, VertexTrig{});
   sin_g0_.resize(n_);
   box_lo_.resize(n_);
   box_hi_.resize(n_);
@@ -95,6 +96,13 @@ TubeNlp::TubeNlp(const AircraftParams& p, const TubeProblem& prob, const TubeSet
   }
   // a 1-degree deviation along the whole path costs 1: keeps IPOPT's tolerances meaningful
   obj_scale_ = 1.0 / (wsum * (1 / kDeg) * (1 / kDeg));
+}
+
+const TubeNlp::VertexTrig& TubeNlp::vertexTrig(int k, double i, double al, double ah) {
+  VertexTrig& t = trig_[k];
+  if (t.i == i && t.al == al && t.ah == ah) return t;
+  t = {i, al, ah, std::cos(i - al), std::sin(i - al), std::cos(i - ah), std::sin(i - ah)};
+  return t;
 }
 
 bool TubeNlp::alphaBox(int k, double* lo, double* hi) const {
@@ -221,8 +229,9 @@ bool TubeNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, I
     const double vh = i - ah, vl = i - al;
     g[r + 0] = i1 - i - prob_.delta[k] * x[zeta(k)];
     g[r + 1] = x[zeta(k + 1)] - dec * x[zeta(k)] - b * x[u(k)];
-    g[r + 2] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vh, i, std::cos(vh));
-    g[r + 3] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vl, i, std::cos(vl));
+    const VertexTrig& t = vertexTrig(k, i, al, ah);
+    g[r + 2] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vh, i, t.cos_h);
+    g[r + 3] = i1 - x[aLo(k + 1)] - upperValue(qg, qh, c_[k], mg, vl, i, t.cos_l);
     g[r + 4] = lowerValue(qg, qh, c_[k], mg, g0, vh, i, cg0, sg0) - i1 + x[aHi(k + 1)];
     g[r + 5] = lowerValue(qg, qh, c_[k], mg, g0, vl, i, cg0, sg0) - i1 + x[aHi(k + 1)];
     g[r + 6] = x[theta(k)] - i + al;
@@ -260,8 +269,9 @@ bool TubeNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Inde
     const Quadratic& qh = prob_.h[k];
     const double sg0 = sin_g0_[k], vh = i - ah, vl = i - al;
     // the slopes are with respect to (v, i) at fixed alpha = i - v; convert to (i, alpha)
-    const TermSlopes uh = upperSlopes(qg, qh, c_[k], mg, vh, i, std::sin(vh));
-    const TermSlopes ul = upperSlopes(qg, qh, c_[k], mg, vl, i, std::sin(vl));
+    const VertexTrig& t = vertexTrig(k, i, al, ah);
+    const TermSlopes uh = upperSlopes(qg, qh, c_[k], mg, vh, i, t.sin_h);
+    const TermSlopes ul = upperSlopes(qg, qh, c_[k], mg, vl, i, t.sin_l);
     const TermSlopes lh = lowerSlopes(qg, qh, c_[k], mg, vh, i, sg0);
     const TermSlopes ll = lowerSlopes(qg, qh, c_[k], mg, vl, i, sg0);
     // with v = i - a: d/di = dv + di_partial, d/da = -dv
@@ -299,7 +309,8 @@ bool TubeNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number o
     const double c = c_[k];
     // phi(i, a) = U(i - a, i): phi_ii = c mg cos v, phi_ia = -c mg cos v, phi_aa = c mg cos v + 2 c g2;
     // psi(i, a) = L(i - a, i): only psi_aa = -2 c h2
-    const double cu_h = c * mg * std::cos(i - ah), cu_l = c * mg * std::cos(i - al);
+    const VertexTrig& t = vertexTrig(k, i, al, ah);
+    const double cu_h = c * mg * t.cos_h, cu_l = c * mg * t.cos_l;
     const double g2 = prob_.g[k].c2, h2 = prob_.h[k].c2;
     const double l2 = lambda[r + 2], l3 = lambda[r + 3], l4 = lambda[r + 4], l5 = lambda[r + 5];
     v[e + 0] = -l2 * cu_h - l3 * cu_l;
