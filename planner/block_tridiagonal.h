@@ -81,15 +81,7 @@ class BlockTridiagonalLdlt {
   void solve(Vec* x) const { solveAs<NB>(x); }
 
   /// y = K x with the stored (unfactorised) blocks; for iterative refinement.
-  void multiply(const Vec* x, Vec* y) const {
-    const int nb = blocks();
-    // lazyProduct: Eigen would send an 8 x 8 product through its general kernel, at 3x the cost
-    for (int k = 0; k < nb; ++k) {
-      y[k] = a_[k].lazyProduct(x[k]);
-      if (k > 0) y[k] += b_[k - 1].lazyProduct(x[k - 1]);
-      if (k + 1 < nb) y[k] += b_[k].transpose().lazyProduct(x[k + 1]);
-    }
-  }
+  void multiply(const Vec* x, Vec* y) const { multiplyAs<NB>(x, y); }
 
   /// Floating-point operations of one factorize() and one solve() for `blocks` blocks (leading terms),
   /// with `coupled` rows per sub-diagonal block.
@@ -133,6 +125,19 @@ class BlockTridiagonalLdlt {
       s.template topLeftCorner<C, C>() -= ft.transpose().lazyProduct(wt);
     }
     return true;
+  }
+
+  // y = K x, reading only the coupled rows of the sub-diagonal blocks
+  template <int C>
+  void multiplyAs(const Vec* x, Vec* y) const {
+    if (C > 1 && C > coupled_) return multiplyAs<(C > 1 ? C - 1 : 1)>(x, y);
+    const int nb = blocks();
+    // lazyProduct: Eigen would send an 8 x 8 product through its general kernel, at 3x the cost
+    for (int k = 0; k < nb; ++k) {
+      y[k] = a_[k].lazyProduct(x[k]);
+      if (k > 0) y[k].template head<C>() += b_[k - 1].template topRows<C>().lazyProduct(x[k - 1]);
+      if (k + 1 < nb) y[k] += b_[k].template topRows<C>().transpose().lazyProduct(x[k + 1].template head<C>());
+    }
   }
 
   template <int C>
