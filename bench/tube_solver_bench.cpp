@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     }
     const double per = 1e3 / std::max(1, its);
     std::printf("\nstructured, first program cold, slack reset %g, best of %d: %d iterations, %.4f s, per iteration [ms]: "
-                "total %.3f = evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves %.3f (%d) + rest %.3f\n",
+                "total %.3f = evaluation %.3f + assembly %.3f + factorisation %.3f (%d) + solves with the direction's passes %.3f (%d) + rest %.3f\n",
                 reset, repeat, its, best, best * per, bt.eval_s * per, bt.assemble_s * per, bt.factor_s * per,
                 bt.factorizations, bt.solve_s * per, bt.solves,
                 (best - bt.eval_s - bt.assemble_s - bt.factor_s - bt.solve_s) * per);

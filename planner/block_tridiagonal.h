@@ -1,4 +1,5 @@
-// Block-tridiagonal symmetric LDL^T without pivoting, for quasi-definite KKT matrices ordered by stage.
+// Block-tridiagonal symmetric LDL^T (diagonal pivoting inside each block only), for quasi-definite KKT
+// matrices ordered by stage.
 #pragma once
 
 #include <algorithm>
@@ -24,7 +25,7 @@ namespace tiltwing {
 /// what the regularised interior-point KKT system is. Stage-wise programs couple a stage to the previous one
 /// through a few of its slots only: setCoupledRows(c) declares that only the first c rows of every B_k are
 /// nonzero, and the recursion then works on c x NB couplings instead of NB x NB. Cost per block: about
-/// NB^3 / 3 + c NB^2 + c^2 NB flops to factorise and 2 NB^2 + 4 c NB to solve; memory 4 NB^2 doubles.
+/// NB^3 / 3 + c NB^2 + c^2 NB flops to factorise and 2 NB^2 + 4 c NB to solve; memory 4 NB^2 + NB doubles.
 /// Nothing is allocated after resize().
 template <int NB>
 class BlockTridiagonalLdlt {
@@ -47,7 +48,8 @@ class BlockTridiagonalLdlt {
   /// Zeroes the diagonal blocks and the coupled rows of the sub-diagonal blocks (the others stay zero).
   void setZero() {
     for (auto& m : a_) m.setZero();
-    for (auto& m : b_) m.topRows(coupled_).setZero();
+    // at least one row: with no coupling the recursions still read row 0 (as the one-row case)
+    for (auto& m : b_) m.topRows(std::max(coupled_, 1)).setZero();
   }
   /// Copies the strict lower triangle of every diagonal block onto its upper one, for an assembly that
   /// writes the lower triangle only.
@@ -57,7 +59,8 @@ class BlockTridiagonalLdlt {
         for (int i = 0; i < j; ++i) a(i, j) = a(j, i);
     }
   }
-  /// Diagonal block A_k (both triangles are used) and sub-diagonal block B_k = K(k+1, k).
+  /// Diagonal block A_k (both triangles are used: an assembly into the lower one calls mirrorLower() before
+  /// factorize() or multiply()) and sub-diagonal block B_k = K(k+1, k).
   Block& diag(int k) { return a_[k]; }
   Block& sub(int k) { return b_[k]; }
   const Block& diag(int k) const { return a_[k]; }

@@ -28,6 +28,8 @@ class TubeNlp : public Ipopt::TNLP {
   static constexpr int kVarsPerStep = 6;
   static constexpr int kRowsPerStep = 8;
 
+  /// Keeps references to its arguments, which must outlive it and not change: the per-step weights, the
+  /// alpha boxes and the reference angle's cosine and sine are computed here, once.
   TubeNlp(const AircraftParams& p, const TubeProblem& prob, const TubeSettings& s, const TubeWarmStart* start);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -85,7 +87,8 @@ class TubeNlp : public Ipopt::TNLP {
   std::vector<double> box_lo_, box_hi_;  // (N) alpha box of the cell vertices
   // step k's vertex angles v = i_w - alpha at the lower and upper alpha, with their cosines and sines, for the
   // last (i_w, alpha_lo, alpha_hi) they were computed at: the rows, the Jacobian and the Hessian at one point
-  // share them (the trigonometry was most of the evaluation)
+  // share them (the trigonometry was most of the evaluation). So the evaluation callbacks write this cache:
+  // one TubeNlp is not evaluated from two threads at once
   struct VertexTrig {
     double i = NAN, al = NAN, ah = NAN;  // NaN: never computed
     double cos_l = 0, sin_l = 0, cos_h = 0, sin_h = 0;

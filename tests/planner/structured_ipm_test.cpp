@@ -95,6 +95,17 @@ TEST(StructuredIpm, BlockTridiagonalLdltMatchesDenseSolve) {
       ASSERT_NEAR(x[k](i), ref_coupled(NB * k + i), 1e-8 * (1 + std::fabs(ref_coupled(NB * k + i))));
     }
   }
+  // the product on the coupled rows only, against the dense one
+  {
+    const Eigen::VectorXd dense_y = dense * ref_coupled;
+    for (int k = 0; k < blocks; ++k) x[k] = ref_coupled.segment<NB>(NB * k);
+    kkt.multiply(x.data(), y.data());
+    for (int k = 0; k < blocks; ++k) EXPECT_LT((y[k] - dense_y.segment<NB>(NB * k)).norm(), 1e-9 * (1 + dense_y.norm()));
+  }
+  // an assembly into the lower triangles only, mirrored, is the same matrix: the same solve
+  for (int k = 0; k < blocks; ++k) kkt.diag(k).triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
+  kkt.mirrorLower();
+  for (int k = 0; k < blocks; ++k) EXPECT_TRUE((kkt.diag(k).array() == dense.block<NB, NB>(NB * k, NB * k).array()).all()) << k;
   // a wrong inertia is reported, not factorised
   kkt.diag(3)(0, 0) = -100;
   EXPECT_FALSE(kkt.factorize(NX));
