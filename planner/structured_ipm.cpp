@@ -476,17 +476,25 @@ StructuredIpmResult StructuredIpm<NX, NE>::solve(StageProgram& prog, IpmPoint* p
     // of a bound's slack and multiplier the larger stays and the smaller rises (both to sqrt(warm_mu) when
     // both are small), so that neither residual moves by more than that smaller one. Raising the multiplier
     // of an active bound instead (slack pushed to warm_push) put 0.1 into the dual residual on P2.
+    // Inactive bounds and rows (slack at least warm_inactive_slack) also get their multiplier raised to
+    // warm_mu_inactive / slack: with multipliers of ~warm_mu / slack the primal block is nearly flat where
+    // nothing is active, and the dual residual that the new program leaves at the old point (P2's refit of
+    // the DC rows) turned into steps of ~100 rad in a tube vertex there, which the fraction to the boundary
+    // cut to ~1e-3 for the first iterations
     const double mu_w = s_.warm_mu, sq = std::sqrt(mu_w);
+    const double mu_i = s_.nonconvex ? 0.0 : s_.warm_mu_inactive, t_i = s_.warm_inactive_slack;
     auto centre = [&](double* t, double* z) {
-      if (*t * *z >= mu_w) return;
-      if (*z >= sq) {
-        *t = mu_w / *z;
-      } else if (*t >= sq) {
-        *z = mu_w / *t;
-      } else {
-        *t = std::max(*t, sq);
-        *z = std::max(*z, sq);
+      if (*t * *z < mu_w) {
+        if (*z >= sq) {
+          *t = mu_w / *z;
+        } else if (*t >= sq) {
+          *z = mu_w / *t;
+        } else {
+          *t = std::max(*t, sq);
+          *z = std::max(*z, sq);
+        }
       }
+      if (mu_i > 0 && *t >= t_i) *z = std::max(*z, mu_i / *t);
     };
     for (int i = 0; i < n; ++i) {
       if (w.fixed[i]) continue;

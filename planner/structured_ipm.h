@@ -56,6 +56,10 @@ struct StructuredIpmSettings {
   double warm_push = 1e-9;     // warm start: the same, for the previous solution
   double warm_mu = 1e-9;       // warm start: complementarity products raised to at least this (the smaller
                                // of slack and multiplier rises); 1e-7 .. 1e-9 measured alike on P2
+  double warm_mu_inactive = 3e-8;  // warm start: a bound or row whose slack is at least warm_inactive_slack
+  double warm_inactive_slack = 1e-3;  // gets its multiplier raised to warm_mu_inactive / slack (its slack stays),
+                               // so that the primal block keeps some curvature where nothing is active; not
+                               // in the nonconvex mode (unmeasured there). 0: off
   double reg_primal = 1e-11;   // static regularisation of the primal block of the KKT matrix
   double reg_dual = 1e-11;     // and of the equality rows' block (quasi-definite)
   int refinement_steps = 2;    // iterative refinement against the unregularised KKT matrix, at most

@@ -821,6 +821,68 @@ TEST(StructuredIpm, SlackResetKeepsTheOptimumInFewerIterations) {
   }
 }
 
+// The warm start's floor on the multipliers of inactive bounds and rows (warm_mu_inactive) changes only
+// the path to the optimum: the second inner program of Algorithm 1, warm from the first one's point, solved
+// with the floor and without, must reach the same optimum. Its iterations are only printed: at 100 steps
+// the floor saves none (26 / 25, 18 / 19, 32 / 32 with / without); what it saves at N = 1000 and 8000 is
+// measured by the benchmarks
+TEST(StructuredIpm, InactiveFloorKeepsTheWarmOptimum) {
+  for (const char* name : {"forward.yaml", "paper_forward.yaml", "backward.yaml"}) {
+    SCOPED_TRACE(name);
+    MeshedScenario ms;
+    ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &ms))
+        << ms.res.diagnosis;
+    const PlannerContext c = ms.context();
+    Guess guess;
+    InitialGuess ig;
+    ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
+    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, meshedReference(ms), ig.trim);
+    TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
+    // the first program, cold; its torque rolled out into the next guess, as Algorithm 1 does
+    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+    IpmPoint first;
+    {
+      Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
+      TnlpStageProgram prog = tubeStageProgram(*nlp);
+      StructuredIpmSettings st;
+      st.tol = 1e-10;
+      StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(st);
+      std::string err;
+      ASSERT_TRUE(ipm.setup(prog, &err)) << err;
+      ASSERT_EQ(ipm.solve(prog, &first, false).status, SolveStatus::Solved);
+    }
+    TubeSettings ts = ms.settings.tube;
+    ts.solver = TubeSolver::Ipopt;
+    ts.tol = 1e-12;
+    TubeWarmStart none;
+    const TubeSolution a = solveTubeProgram(ms.params, tp, ts, &none);
+    ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
+    rolloutGuess(c, ms.p1.ps, tp.tau, [&](size_t k, double, double) { return a.torque[k]; },
+                 ms.settings.loop.update_energy, &guess);
+    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+    Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
+    TnlpStageProgram prog = tubeStageProgram(*nlp);
+    StructuredIpmResult out[2];
+    IpmPoint pt[2] = {first, first};
+    for (int floor = 0; floor < 2; ++floor) {
+      StructuredIpmSettings st;
+      st.tol = 1e-10;
+      if (floor == 1) st.warm_mu_inactive = 0;
+      StructuredIpm<TubeNlp::kVarsPerStep, 2> ipm(st);
+      std::string err;
+      ASSERT_TRUE(ipm.setup(prog, &err)) << err;
+      out[floor] = ipm.solve(prog, &pt[floor], true);
+      ASSERT_EQ(out[floor].status, SolveStatus::Solved) << out[floor].message;
+    }
+    EXPECT_NEAR(out[0].objective, out[1].objective, 1e-8 * std::fabs(out[1].objective));
+    for (int k = 0; k + 1 < static_cast<int>(tp.delta.size()); ++k) {
+      EXPECT_NEAR(pt[0].x[TubeNlp::kVarsPerStep * k], pt[1].x[TubeNlp::kVarsPerStep * k], 1e-5 * kDeg) << "i_w, k = " << k;
+    }
+    std::printf("%s: warm solve in %d iterations with the floor, %d without\n", name, out[0].iterations,
+                out[1].iterations);
+  }
+}
+
 // The refinement's nonconvex collocation program by the structured interior point (nonconvex mode, t_f
 // global) against IPOPT, from the same start, on the shipped refined scenarios at a coarse mesh; both at
 // tol 1e-12 (at 1e-10 gamma differed by 1.0e-4 deg where it leaves its bound at 1.4 m/s: accuracy, not
