@@ -783,21 +783,34 @@ TEST(StructuredIpm, TwoGlobalsInTheCornerAndAnInequalityRowMatchADenseSolve) {
   }
 }
 
+// The first P2 program of Algorithm 1 on a shipped scenario at 100 uniform steps, with the guess and the
+// set-up cache that the next inner iteration continues from
+struct FirstTubeProgram {
+  MeshedScenario ms;
+  Guess guess;
+  InitialGuess ig;
+  TubeProblem tp;
+  TubeSetUpCache cache;
+};
+void firstTubeProgram(const char* name, FirstTubeProgram* f) {
+  ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &f->ms))
+      << f->ms.res.diagnosis;
+  const PlannerContext c = f->ms.context();
+  ASSERT_TRUE(meshedInitialGuess(&f->ms, &f->guess, &f->ig)) << f->ms.res.diagnosis;
+  f->tp = tubeProblem(c, f->ms.p1.ps, f->ms.p1.p1.tau, meshedReference(f->ms), f->ig.trim);
+  f->cache = tubeSetUpCache(f->ig, f->tp.delta.size());
+  setUpTube(c, *f->ms.dc, f->guess, &f->cache, &f->tp, &f->ms.res);
+}
+
 // the slack reset moves only auxiliary slacks: on the first P2 program of the practical and the paper's
 // forward transition (100 uniform steps) the optimum is the same with and without it, in fewer iterations
 TEST(StructuredIpm, SlackResetKeepsTheOptimumInFewerIterations) {
   for (const char* name : {"forward.yaml", "paper_forward.yaml"}) {
     SCOPED_TRACE(name);
-    MeshedScenario ms;
-    ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &ms))
-        << ms.res.diagnosis;
-    const PlannerContext c = ms.context();
-    Guess guess;
-    InitialGuess ig;
-    ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
-    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, meshedReference(ms), ig.trim);
-    TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
-    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+    FirstTubeProgram f;
+    ASSERT_NO_FATAL_FAILURE(firstTubeProgram(name, &f));
+    MeshedScenario& ms = f.ms;
+    const TubeProblem& tp = f.tp;
     Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
     TnlpStageProgram prog = tubeStageProgram(*nlp);
     StructuredIpmResult out[2];
@@ -829,17 +842,12 @@ TEST(StructuredIpm, SlackResetKeepsTheOptimumInFewerIterations) {
 TEST(StructuredIpm, InactiveFloorKeepsTheWarmOptimum) {
   for (const char* name : {"forward.yaml", "paper_forward.yaml", "backward.yaml"}) {
     SCOPED_TRACE(name);
-    MeshedScenario ms;
-    ASSERT_TRUE(meshScenario(loadScenario(std::string(TILTWING_SOURCE_DIR) + "/scenarios/" + name), 100, &ms))
-        << ms.res.diagnosis;
+    FirstTubeProgram f;
+    ASSERT_NO_FATAL_FAILURE(firstTubeProgram(name, &f));
+    MeshedScenario& ms = f.ms;
+    TubeProblem& tp = f.tp;
     const PlannerContext c = ms.context();
-    Guess guess;
-    InitialGuess ig;
-    ASSERT_TRUE(meshedInitialGuess(&ms, &guess, &ig)) << ms.res.diagnosis;
-    TubeProblem tp = tubeProblem(c, ms.p1.ps, ms.p1.p1.tau, meshedReference(ms), ig.trim);
-    TubeSetUpCache cache = tubeSetUpCache(ig, tp.delta.size());
     // the first program, cold; its torque rolled out into the next guess, as Algorithm 1 does
-    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
     IpmPoint first;
     {
       Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
@@ -858,8 +866,8 @@ TEST(StructuredIpm, InactiveFloorKeepsTheWarmOptimum) {
     const TubeSolution a = solveTubeProgram(ms.params, tp, ts, &none);
     ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
     rolloutGuess(c, ms.p1.ps, tp.tau, [&](size_t k, double, double) { return a.torque[k]; },
-                 ms.settings.loop.update_energy, &guess);
-    setUpTube(c, *ms.dc, guess, &cache, &tp, &ms.res);
+                 ms.settings.loop.update_energy, &f.guess);
+    setUpTube(c, *ms.dc, f.guess, &f.cache, &tp, &ms.res);
     Ipopt::SmartPtr<TubeNlp> nlp = new TubeNlp(ms.params, tp, ms.settings.tube, nullptr);
     TnlpStageProgram prog = tubeStageProgram(*nlp);
     StructuredIpmResult out[2];
