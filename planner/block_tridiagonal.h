@@ -24,8 +24,11 @@ namespace tiltwing {
 /// block for the primal slots, a negative definite one for the dual slots, in any interleaving), which is
 /// what the regularised interior-point KKT system is. Stage-wise programs couple a stage to the previous one
 /// through a few of its slots only: setCoupledRows(c) declares that only the first c rows of every B_k are
-/// nonzero, and the recursion then works on c x NB couplings instead of NB x NB. Cost per block: about
-/// NB^3 / 3 + c NB^2 + c^2 NB flops to factorise and 2 NB^2 + 4 c NB to solve; memory 4 NB^2 + NB doubles.
+/// nonzero, and the recursion then works on c x NB couplings instead of NB x NB. Each block also keeps
+/// L^{-1} P explicitly, so that a solve is dense products instead of triangular sweeps (a chain of
+/// dependent updates: ~1.5x faster solves at NB = 8 for ~1.3x the factorisation). Cost per block: about
+/// NB^3 / 3 + NB^2 (NB - 1) + c NB^2 + c^2 NB flops to factorise and 4 NB^2 + 4 c NB to solve; memory
+/// 4 NB^2 + NB doubles.
 /// Nothing is allocated after resize().
 template <int NB>
 class BlockTridiagonalLdlt {
@@ -39,7 +42,7 @@ class BlockTridiagonalLdlt {
   void resize(int blocks) {
     a_.assign(blocks, Block::Zero());
     b_.assign(blocks > 0 ? blocks - 1 : 0, Block::Zero());
-    l_.assign(blocks, Block::Zero());
+    l_.assign(blocks, InverseBlock::Zero());
     c_.assign(blocks > 0 ? blocks - 1 : 0, CouplingBlock::Zero());
     perm_.assign(blocks, Perm{});
     dinv_.assign(blocks, Vec::Zero());
@@ -90,19 +93,21 @@ class BlockTridiagonalLdlt {
   /// with `coupled` rows per sub-diagonal block.
   static double factorFlops(int blocks, int coupled = NB) {
     const double n = NB, c = coupled;
-    // LDL^T n^3/3, W = L^{-1} P B^T with c right-hand sides c n^2, the update W D^{-1} W^T c^2 n
-    return blocks * (n * n * n / 3 + c * n * n + c * c * n);
+    // LDL^T n^3/3, L^{-1} P n^2 (n - 1), W = L^{-1} P B^T with c right-hand sides c n^2, the update
+    // W D^{-1} W^T c^2 n
+    return blocks * (n * n * n / 3 + n * n * (n - 1) + c * n * n + c * c * n);
   }
   static double solveFlops(int blocks, int coupled = NB) {
     const double n = NB, c = coupled;
-    // the two triangular solves (n^2 each) and the two products with the coupling (2 c n each)
-    return blocks * (2 * n * n + 4 * c * n);
+    // the two products with L^{-1} P and its transpose (2 n^2 each), two with the coupling (2 c n each)
+    return blocks * (4 * n * n + 4 * c * n);
   }
 
  private:
   // The factor is K = M diag(D) M^T with M unit lower and banded: its diagonal blocks P_k^T L_k and its
   // sub-diagonal blocks F_k = B_k P_k^T L_k^{-T} D_k^{-1}, of which only the first C rows are nonzero.
-  // l_ holds L_k (strictly lower) with D_k on its diagonal, c_ holds F_k in its first C rows.
+  // l_ holds M_k = L_k^{-1} P_k, so that the solve's triangular sweeps inside a block become two dense
+  // products (no chain of dependent updates), dinv_ holds D_k^{-1}, c_ holds F_k in its first C rows.
   template <int C>
   bool factorizeAs(int positive) {
     if (C > 1 && C > coupled_) return factorizeAs<(C > 1 ? C - 1 : 1)>(positive);
@@ -111,16 +116,23 @@ class BlockTridiagonalLdlt {
     Block s = a_[0];
     for (int k = 0; k < nb; ++k) {
       if (!ldlInPlace(&s, &perm_[k], &dinv_[k], positive)) return false;
-      l_[k] = s;
-      if (k + 1 == nb) break;
-      // W^T = L^{-1} P B^T (NB x C), F = W D^{-1}, S_{k+1} = A_{k+1} - W D^{-1} W^T on the first C slots
-      // row-wise access: row-major (a single column must stay column-major)
-      using Coupling = Eigen::Matrix<double, NB, C, C == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
-      Coupling wt;
-      for (int i = 0; i < NB; ++i) wt.row(i) = b_[k].template topRows<C>().col(perm_[k][i]).transpose();
-      for (int j = 0; j < NB; ++j) {
-        for (int i = j + 1; i < NB; ++i) wt.row(i) -= s(i, j) * wt.row(j);
+      // one forward substitution on the rows of [P  P B^T] (row i: e_perm(i)^T and column perm(i) of B)
+      // gives M = L^{-1} P and W^T = L^{-1} P B^T (NB x C), F = W D^{-1}, S_{k+1} = A_{k+1} - W D^{-1} W^T
+      // on the first C slots; row-major, so that the substitution combines whole rows
+      const int ncol = k + 1 < nb ? C : 0;
+      Eigen::Matrix<double, NB, NB + C, Eigen::RowMajor> aug;
+      aug.setZero();
+      for (int i = 0; i < NB; ++i) {
+        aug(i, perm_[k][i]) = 1;
+        if (ncol) aug.row(i).template tail<C>() = b_[k].template topRows<C>().col(perm_[k][i]).transpose();
       }
+      for (int j = 0; j < NB; ++j) {
+        for (int i = j + 1; i < NB; ++i) aug.row(i) -= s(i, j) * aug.row(j);
+      }
+      l_[k] = aug.template leftCols<NB>();
+      if (k + 1 == nb) break;
+      using Coupling = Eigen::Matrix<double, NB, C, C == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+      const Coupling wt = aug.template rightCols<C>();
       Coupling ft;
       for (int i = 0; i < NB; ++i) ft.row(i) = wt.row(i) * dinv_[k](i);
       c_[k].template topRows<C>() = ft.transpose();
@@ -147,30 +159,20 @@ class BlockTridiagonalLdlt {
   void solveAs(Vec* x) const {
     if (C > 1 && C > coupled_) return solveAs<(C > 1 ? C - 1 : 1)>(x);
     const int nb = blocks();
-    // forward: y_k = L_k^{-1} P_k (r_k - F_{k-1} y_{k-1}), kept in x_k in pivoted order
+    // forward: y_k = M_k (r_k - F_{k-1} y_{k-1}), kept in x_k (in pivoted order)
     for (int k = 0; k < nb; ++k) {
       if (k > 0) {
         // x[k - 1] holds y_{k-1} in pivoted order, as F's columns are
         x[k].template head<C>() -= c_[k - 1].template topRows<C>().lazyProduct(x[k - 1]);
       }
-      const Block& l = l_[k];
-      Vec y;
-      for (int i = 0; i < NB; ++i) y(i) = x[k](perm_[k][i]);
-      for (int j = 0; j < NB; ++j) {
-        for (int i = j + 1; i < NB; ++i) y(i) -= l(i, j) * y(j);
-      }
+      const Vec y = l_[k].lazyProduct(x[k]);
       x[k] = y;
     }
-    // diagonal and backward: x_k = P_k^T L_k^{-T} (D_k^{-1} y_k - F_k^T x_{k+1})
+    // diagonal and backward: x_k = M_k^T (D_k^{-1} y_k - F_k^T x_{k+1})
     for (int k = nb - 1; k >= 0; --k) {
-      const Block& l = l_[k];
       Vec y = x[k].cwiseProduct(dinv_[k]);
       if (k + 1 < nb) y -= c_[k].template topRows<C>().transpose().lazyProduct(x[k + 1].template head<C>());
-      // column by column of L^T (row i of L): independent updates instead of one dot product's chain
-      for (int i = NB - 1; i > 0; --i) {
-        for (int j = 0; j < i; ++j) y(j) -= l(i, j) * y(i);
-      }
-      for (int i = 0; i < NB; ++i) x[k](perm_[k][i]) = y(i);
+      x[k] = l_[k].transpose().lazyProduct(y);
     }
   }
 
@@ -217,7 +219,9 @@ class BlockTridiagonalLdlt {
 
   // F_k row-major: its first C rows are contiguous, so the sweeps read C NB doubles per block, not NB^2
   using CouplingBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
-  Blocks a_, b_, l_;
+  using InverseBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
+  Blocks a_, b_;
+  std::vector<InverseBlock, Eigen::aligned_allocator<InverseBlock>> l_;
   std::vector<CouplingBlock, Eigen::aligned_allocator<CouplingBlock>> c_;
   std::vector<Perm> perm_;
   Vecs dinv_;  // 1 / D_k
