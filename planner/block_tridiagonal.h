@@ -34,6 +34,9 @@ template <int NB>
 class BlockTridiagonalLdlt {
  public:
   using Block = Eigen::Matrix<double, NB, NB>;
+  // row-major: the first rows are contiguous, so that a block of which only the coupled rows are used
+  // (B_k, F_k) occupies only their cache lines; and M_k's substitution combines whole rows
+  using RowBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
   using Vec = Eigen::Matrix<double, NB, 1>;
   using Blocks = std::vector<Block, Eigen::aligned_allocator<Block>>;
   using Vecs = std::vector<Vec, Eigen::aligned_allocator<Vec>>;
@@ -41,9 +44,9 @@ class BlockTridiagonalLdlt {
 
   void resize(int blocks) {
     a_.assign(blocks, Block::Zero());
-    b_.assign(blocks > 0 ? blocks - 1 : 0, Block::Zero());
-    l_.assign(blocks, InverseBlock::Zero());
-    c_.assign(blocks > 0 ? blocks - 1 : 0, CouplingBlock::Zero());
+    b_.assign(blocks > 0 ? blocks - 1 : 0, RowBlock::Zero());
+    l_.assign(blocks, RowBlock::Zero());
+    c_.assign(blocks > 0 ? blocks - 1 : 0, RowBlock::Zero());
     perm_.assign(blocks, Perm{});
     dinv_.assign(blocks, Vec::Zero());
   }
@@ -65,9 +68,9 @@ class BlockTridiagonalLdlt {
   /// Diagonal block A_k (both triangles are used: an assembly into the lower one calls mirrorLower() before
   /// factorize() or multiply()) and sub-diagonal block B_k = K(k+1, k).
   Block& diag(int k) { return a_[k]; }
-  Block& sub(int k) { return b_[k]; }
+  RowBlock& sub(int k) { return b_[k]; }
   const Block& diag(int k) const { return a_[k]; }
-  const Block& sub(int k) const { return b_[k]; }
+  const RowBlock& sub(int k) const { return b_[k]; }
 
   /// Promises that rows c .. NB-1 of every sub-diagonal block are zero (default c = NB: none is).
   void setCoupledRows(int c) { coupled_ = std::clamp(c, 0, NB); }
@@ -217,12 +220,9 @@ class BlockTridiagonalLdlt {
     return true;
   }
 
-  // F_k row-major: its first C rows are contiguous, so the sweeps read C NB doubles per block, not NB^2
-  using CouplingBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
-  using InverseBlock = Eigen::Matrix<double, NB, NB, NB == 1 ? Eigen::ColMajor : Eigen::RowMajor>;
-  Blocks a_, b_;
-  std::vector<InverseBlock, Eigen::aligned_allocator<InverseBlock>> l_;
-  std::vector<CouplingBlock, Eigen::aligned_allocator<CouplingBlock>> c_;
+  using RowBlocks = std::vector<RowBlock, Eigen::aligned_allocator<RowBlock>>;
+  Blocks a_;
+  RowBlocks b_, l_, c_;  // B_k, M_k, F_k
   std::vector<Perm> perm_;
   Vecs dinv_;  // 1 / D_k
   int coupled_ = NB;
