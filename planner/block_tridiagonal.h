@@ -25,8 +25,8 @@ namespace tiltwing {
 /// what the regularised interior-point KKT system is. Stage-wise programs couple a stage to the previous one
 /// through a few of its slots only: setCoupledRows(c) declares that only the first c rows of every B_k are
 /// nonzero, and the recursion then works on c x NB couplings instead of NB x NB. Each block also keeps
-/// L^{-1} P explicitly, so that a solve is dense products instead of triangular sweeps (a chain of
-/// dependent updates: ~1.5x faster solves at NB = 8 for ~1.3x the factorisation). Cost per block: about
+/// L^{-1} P explicitly, so that a solve is dense products instead of triangular sweeps, chains of dependent
+/// updates (on P2 at NB = 8: a solve ~1.5x faster for a factorisation 1.2x slower). Cost per block: about
 /// NB^3 / 3 + NB^2 (NB - 1) + c NB^2 + c^2 NB flops to factorise and 4 NB^2 + 4 c NB to solve; memory
 /// 4 NB^2 + NB doubles.
 /// Nothing is allocated after resize().
@@ -107,7 +107,7 @@ class BlockTridiagonalLdlt {
   }
 
  private:
-  // The factor is K = M diag(D) M^T with M unit lower and banded: its diagonal blocks P_k^T L_k and its
+  // The factor is K = G diag(D) G^T with G unit lower and banded: its diagonal blocks P_k^T L_k and its
   // sub-diagonal blocks F_k = B_k P_k^T L_k^{-T} D_k^{-1}, of which only the first C rows are nonzero.
   // l_ holds M_k = L_k^{-1} P_k, so that the solve's triangular sweeps inside a block become two dense
   // products (no chain of dependent updates), dinv_ holds D_k^{-1}, c_ holds F_k in its first C rows.
