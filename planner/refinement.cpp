@@ -42,6 +42,9 @@ StageOutcome solveStage(CollocationNlp* nlp, const RefineSettings& s) {
   o.SetIntegerValue("print_level", s.print_level);
   o.SetStringValue("linear_solver", "mumps");
   o.SetIntegerValue("mumps_permuting_scaling", 0);
+  // AMD ordering, for the same digits in every run: MUMPS's automatic choice (SCOTCH here) draws random
+  // numbers that differ from one solve and one run to the next. It costs 6-12% at N = 1000, 32% at 8000
+  o.SetIntegerValue("mumps_pivot_order", 0);
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   o.SetStringValue("mu_strategy", "adaptive");
   o.SetNumericValue("tol", s.tol);

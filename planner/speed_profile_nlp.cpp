@@ -163,6 +163,10 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
     // MUMPS' permuting scaling (MC64) is for hard indefinite systems; this banded KKT system does not need
     // it, and dropping it halved the CPU time at N = 8000 (2.0 s -> 1.0 s) with identical iterates
     o.SetIntegerValue("mumps_permuting_scaling", 0);
+    // AMD ordering: MUMPS's automatic choice is SCOTCH on large meshes, whose random numbers differ from one
+    // solve and one run to the next, and so did the last digits of tau_k and, through P2, a plan's torque
+    // switching points. AMD is the same choice at N = 1000 and costs 2x at N = 8000 (0.9 -> 1.8 s)
+    o.SetIntegerValue("mumps_pivot_order", 0);
     o.SetNumericValue("tol", s.tol);
     o.SetIntegerValue("max_iter", s.max_iter);
     o.SetStringValue("jac_c_constant", "yes");

@@ -250,6 +250,40 @@ TEST(Refinement, CoarseForwardTransitionObeysTheDynamicsAndItsLimits) {
   EXPECT_GT(r.energy_term + lim.time_weight * r.duration, 0.99 * a1.p1_objective);
 }
 
+// The same refinement solved twice gives the same digits: with MUMPS's automatic ordering (SCOTCH, whose
+// random numbers advance from one solve to the next) the two solves below differed in their last digits
+TEST(Refinement, IpoptIsReproducible) {
+  const AircraftParams p;
+  PathSpec ps;
+  ps.length_m = 500;
+  const Path path(ps);
+  BoundaryConditions bc;
+  PlannerSettings s;
+  s.mesh.steps = 500;
+  const PlanResult a1 = planTransition(p, path, bc, s);
+  ASSERT_TRUE(usable(a1.status)) << a1.diagnosis;
+  RefineSettings rs;
+  rs.enabled = true;
+  rs.structured = false;
+  RefineLimits lim;
+  lim.alpha_e_max = s.tube.alpha_e_max;
+  lim.v_min = s.p1.v_min;
+  lim.time_weight = s.p1.time_weight;
+  const RefineResult a = refineTrajectory(p, path, bc, lim, rs, a1.plan);
+  const RefineResult b = refineTrajectory(p, path, bc, lim, rs, a1.plan);
+  ASSERT_EQ(a.status, SolveStatus::Solved) << a.diagnosis;
+  ASSERT_EQ(b.status, SolveStatus::Solved) << b.diagnosis;
+  ASSERT_EQ(a.plan.size(), b.plan.size());
+  size_t differ = 0;
+  for (size_t k = 0; k < a.plan.size(); ++k) {
+    differ += a.plan.thrust[k] != b.plan.thrust[k] || a.plan.torque[k] != b.plan.torque[k] ||
+              a.plan.v[k] != b.plan.v[k] || a.plan.iw[k] != b.plan.iw[k];
+  }
+  EXPECT_EQ(differ, 0u) << "the two refined plans differ at " << differ << " of " << a.plan.size() << " nodes";
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
 TEST(Refinement, AnImpossibleMarginIsReportedNotThrown) {
   const AircraftParams p;
   PathSpec ps;

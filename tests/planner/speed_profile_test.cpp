@@ -520,5 +520,33 @@ TEST(SpeedProfile, BackendsAgreeAtN1000) {
   EXPECT_LT(relDiff(cp.objective, ip.objective), 1e-6);
 }
 
+// The same program solved twice gives the same digits. On large meshes MUMPS's automatic ordering is
+// SCOTCH, whose random numbers differ from one solve and one run to the next: with it, the two solves below
+// differed in the last digits of tau_k at 59-188 of the 8000 steps (and a plan, through P2, in its torque
+// switching points), though E_k and the objective agreed.
+TEST(SpeedProfile, IpoptIsReproducibleOnLargeMeshes) {
+  const AircraftParams p;
+  const SpeedProfileProblem prob = levelProblem(8000, 500, 0.5, 40);
+  const SpeedProfileSettings s = settingsFor(Solver::Ipopt, 0.05, 0.5);
+  const SpeedProfileResult a = solveSpeedProfile(p, prob, s);
+  const SpeedProfileResult b = solveSpeedProfile(p, prob, s);
+  ASSERT_EQ(a.status, SolveStatus::Solved) << a.message;
+  ASSERT_EQ(b.status, SolveStatus::Solved) << b.message;
+  ASSERT_EQ(a.energy.size(), b.energy.size());
+  size_t differ = 0;
+  double worst = 0;
+  for (size_t k = 0; k < a.energy.size(); ++k) {
+    differ += a.energy[k] != b.energy[k];
+    worst = std::max(worst, relDiff(b.energy[k], a.energy[k]));
+  }
+  EXPECT_EQ(differ, 0u) << "E_k differs at " << differ << " points, by up to " << worst << " (relative)";
+  ASSERT_EQ(a.tau.size(), b.tau.size());
+  size_t tdiffer = 0;
+  for (size_t k = 0; k < a.tau.size(); ++k) tdiffer += a.tau[k] != b.tau[k];
+  EXPECT_EQ(tdiffer, 0u) << "tau_k differs at " << tdiffer << " steps";
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
 }  // namespace
 }  // namespace tiltwing
