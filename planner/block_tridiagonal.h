@@ -122,12 +122,12 @@ class BlockTridiagonalLdlt {
       // one forward substitution on the rows of [P  P B^T] (row i: e_perm(i)^T and column perm(i) of B)
       // gives M = L^{-1} P and W^T = L^{-1} P B^T (NB x C), F = W D^{-1}, S_{k+1} = A_{k+1} - W D^{-1} W^T
       // on the first C slots; row-major, so that the substitution combines whole rows
-      const int ncol = k + 1 < nb ? C : 0;
+      const bool coupled_next = k + 1 < nb;  // the last block has no B_k
       Eigen::Matrix<double, NB, NB + C, Eigen::RowMajor> aug;
       aug.setZero();
       for (int i = 0; i < NB; ++i) {
         aug(i, perm_[k][i]) = 1;
-        if (ncol) aug.row(i).template tail<C>() = b_[k].template topRows<C>().col(perm_[k][i]).transpose();
+        if (coupled_next) aug.row(i).template tail<C>() = b_[k].template topRows<C>().col(perm_[k][i]).transpose();
       }
       for (int j = 0; j < NB; ++j) {
         for (int i = j + 1; i < NB; ++i) aug.row(i) -= s(i, j) * aug.row(j);
