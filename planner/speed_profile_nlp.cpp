@@ -165,7 +165,7 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
     o.SetIntegerValue("mumps_permuting_scaling", 0);
     // AMD ordering: MUMPS's automatic choice is SCOTCH on large meshes, whose random numbers differ from one
     // solve and one run to the next, and so did the last digits of tau_k and, through P2, a plan's torque
-    // switching points. AMD is the same choice at N = 1000 and costs 2x at N = 8000 (0.9 -> 1.8 s)
+    // switching points. AMD takes the same time at N = 1000 and 2x at N = 8000 (0.9 -> 1.8 s)
     o.SetIntegerValue("mumps_pivot_order", 0);
     o.SetNumericValue("tol", s.tol);
     o.SetIntegerValue("max_iter", s.max_iter);
