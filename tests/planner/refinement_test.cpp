@@ -208,23 +208,40 @@ TEST(DynamicsResiduals, SmallForAnIntegratedTrajectoryLargeForAnInconsistentOne)
   EXPECT_GT(off.accel_rms_g + off.normal_rms_g, 10 * (fine.accel_rms_g + fine.normal_rms_g));
 }
 
-// Algorithm 1 on a coarse forward mesh, refined at the paper's limits
-TEST(Refinement, CoarseForwardTransitionObeysTheDynamicsAndItsLimits) {
-  const AircraftParams p;
-  PathSpec ps;
-  ps.length_m = 500;
-  const Path path(ps);
+// The default forward transition along a level 500 m path, planned by Algorithm 1 at `steps` uniform steps,
+// and the refinement's limits from the same settings
+struct LevelForward {
+  AircraftParams p;
+  Path path;
   BoundaryConditions bc;
   PlannerSettings s;
-  s.mesh.steps = 250;
-  const PlanResult a1 = planTransition(p, path, bc, s);
+  RefineLimits lim;
+  PlanResult a1;
+  explicit LevelForward(long steps) : path(levelPath()) {
+    s.mesh.steps = steps;
+    lim.alpha_e_max = s.tube.alpha_e_max;
+    lim.v_min = s.p1.v_min;
+    lim.time_weight = s.p1.time_weight;
+    a1 = planTransition(p, path, bc, s);
+  }
+  static PathSpec levelPath() {
+    PathSpec ps;
+    ps.length_m = 500;
+    return ps;
+  }
+};
+
+// Algorithm 1 on a coarse forward mesh, refined at the paper's limits
+TEST(Refinement, CoarseForwardTransitionObeysTheDynamicsAndItsLimits) {
+  const LevelForward f(250);
+  const AircraftParams& p = f.p;
+  const Path& path = f.path;
+  const BoundaryConditions& bc = f.bc;
+  const RefineLimits& lim = f.lim;
+  const PlanResult& a1 = f.a1;
   ASSERT_TRUE(usable(a1.status)) << a1.diagnosis;
   RefineSettings rs;
   rs.enabled = true;
-  RefineLimits lim;
-  lim.alpha_e_max = s.tube.alpha_e_max;
-  lim.v_min = s.p1.v_min;
-  lim.time_weight = s.p1.time_weight;
   const RefineResult r = refineTrajectory(p, path, bc, lim, rs, a1.plan);
   ASSERT_EQ(r.status, SolveStatus::Solved) << r.diagnosis;
   EXPECT_LT(r.residuals.accel_rms_g, 1e-6);
@@ -253,24 +270,13 @@ TEST(Refinement, CoarseForwardTransitionObeysTheDynamicsAndItsLimits) {
 // The same refinement solved twice gives the same digits: with MUMPS's automatic ordering (SCOTCH, whose
 // random numbers advance from one solve to the next) the two solves below differed in their last digits
 TEST(Refinement, IpoptIsReproducible) {
-  const AircraftParams p;
-  PathSpec ps;
-  ps.length_m = 500;
-  const Path path(ps);
-  BoundaryConditions bc;
-  PlannerSettings s;
-  s.mesh.steps = 500;
-  const PlanResult a1 = planTransition(p, path, bc, s);
-  ASSERT_TRUE(usable(a1.status)) << a1.diagnosis;
+  const LevelForward f(500);
+  ASSERT_TRUE(usable(f.a1.status)) << f.a1.diagnosis;
   RefineSettings rs;
   rs.enabled = true;
   rs.structured = false;
-  RefineLimits lim;
-  lim.alpha_e_max = s.tube.alpha_e_max;
-  lim.v_min = s.p1.v_min;
-  lim.time_weight = s.p1.time_weight;
-  const RefineResult a = refineTrajectory(p, path, bc, lim, rs, a1.plan);
-  const RefineResult b = refineTrajectory(p, path, bc, lim, rs, a1.plan);
+  const RefineResult a = refineTrajectory(f.p, f.path, f.bc, f.lim, rs, f.a1.plan);
+  const RefineResult b = refineTrajectory(f.p, f.path, f.bc, f.lim, rs, f.a1.plan);
   ASSERT_EQ(a.status, SolveStatus::Solved) << a.diagnosis;
   ASSERT_EQ(b.status, SolveStatus::Solved) << b.diagnosis;
   ASSERT_EQ(a.plan.size(), b.plan.size());
