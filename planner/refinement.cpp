@@ -13,6 +13,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
+#include "planner/ipopt_linear_solver.h"
 #include "common/cancellation.h"
 #include "common/format.h"
 #include "planner/ipopt_status.h"
@@ -40,11 +41,8 @@ StageOutcome solveStage(CollocationNlp* nlp, const RefineSettings& s) {
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("sb", "yes");
   o.SetIntegerValue("print_level", s.print_level);
-  o.SetStringValue("linear_solver", "mumps");
+  useRepeatableMumps(o);
   o.SetIntegerValue("mumps_permuting_scaling", 0);
-  // AMD ordering, for the same digits in every run: MUMPS's automatic choice (SCOTCH here) draws random
-  // numbers that differ from one solve and one run to the next. It costs 6-12% at N = 1000, 32% at 8000
-  o.SetIntegerValue("mumps_pivot_order", 0);
   o.SetStringValue("nlp_scaling_method", "user-scaling");
   o.SetStringValue("mu_strategy", "adaptive");
   o.SetNumericValue("tol", s.tol);

@@ -2,6 +2,7 @@
 #include "planner/speed_profile_nlp.h"
 
 #include "common/cancellation.h"
+#include "planner/ipopt_linear_solver.h"
 #include "planner/ipopt_status.h"
 
 #include <IpIpoptApplication.hpp>
@@ -158,15 +159,11 @@ void solveIpopt(const Data& dt, const SpeedProfileSettings& s, SpeedProfileResul
     Ipopt::OptionsList& o = *app->Options();
     o.SetStringValue("sb", "yes");  // the banner prints even at print_level 0
     o.SetIntegerValue("print_level", 0);
-    o.SetStringValue("linear_solver", "mumps");  // the only one in Debian's IPOPT 3.11.9
+    useRepeatableMumps(o);
     o.SetStringValue("mu_strategy", "adaptive");
     // MUMPS' permuting scaling (MC64) is for hard indefinite systems; this banded KKT system does not need
     // it, and dropping it halved the CPU time at N = 8000 (2.0 s -> 1.0 s) with identical iterates
     o.SetIntegerValue("mumps_permuting_scaling", 0);
-    // AMD ordering: MUMPS's automatic choice is SCOTCH on large meshes, whose random numbers differ from one
-    // solve and one run to the next, and so did the last digits of tau_k and, through P2, a plan's torque
-    // switching points. AMD takes the same time at N = 1000 and 2x at N = 8000 (0.9 -> 1.8 s)
-    o.SetIntegerValue("mumps_pivot_order", 0);
     o.SetNumericValue("tol", s.tol);
     o.SetIntegerValue("max_iter", s.max_iter);
     o.SetStringValue("jac_c_constant", "yes");

@@ -8,6 +8,7 @@
 #include <IpSolveStatistics.hpp>
 
 #include "planner/aerodynamics.h"
+#include "planner/ipopt_linear_solver.h"
 #include "common/cancellation.h"
 #include "planner/ipopt_status.h"
 #include "planner/structured_ipm.h"
@@ -362,9 +363,7 @@ bool solveIpopt(const Ipopt::SmartPtr<TubeNlp>& nlp, const TubeSettings& s, bool
   opt->SetIntegerValue("print_level", s.print_level);
   // with IPOPT's output on, also say where the time goes (function evaluations against the linear solver)
   if (s.print_level > 0) opt->SetStringValue("print_timing_statistics", "yes");
-  opt->SetStringValue("linear_solver", "mumps");
-  // AMD ordering: the KKT matrix is banded along the path; measured 2x faster than the automatic choice
-  opt->SetIntegerValue("mumps_pivot_order", 0);
+  useRepeatableMumps(*opt);
   // MUMPS allocates workspace per factorisation; IPOPT's default of 1000% extra spent 10% of the time in
   // page faults (perf)
   opt->SetIntegerValue("mumps_mem_percent", 5);
