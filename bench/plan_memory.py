@@ -28,8 +28,8 @@ CONFIGS = [("IPOPT (P1 and P2)", "ipopt", "ipopt"), ("structured (P1 and P2)", "
 def variant(text, scenario_dir, steps, p1_solver, tube_solver):
     """The scenario's text with the aircraft path made absolute and the three settings replaced or added."""
     out, section = [], None
-    seen = {"mesh.steps": False, "p1.solver": False, "tube.solver": False}
     want = {"mesh.steps": str(steps), "p1.solver": p1_solver, "tube.solver": tube_solver}
+    seen = {key: False for key in want}
     for line in text.splitlines():
         top = re.match(r"^([A-Za-z_][A-Za-z0-9_]*):(.*)$", line)
         if top:
@@ -47,7 +47,7 @@ def variant(text, scenario_dir, steps, p1_solver, tube_solver):
             line = "  %s: %s" % (sub.group(2), want[key])
             seen[key] = True
         out.append(line)
-    # settings the scenario leaves at their defaults: add them at the end of their section, or a new one
+    # settings the scenario leaves at their defaults: add them first in their section, or in a new one
     for key, value in want.items():
         if seen[key]:
             continue
